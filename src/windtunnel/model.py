@@ -859,7 +859,7 @@ class Rocket:
     def length(self) -> float:
         return max(s.x1 for s in self.body)
 
-    @cached_property
+    @property
     def overall_length(self) -> float:
         """The rocket's overall length from the nose tip: its parts' extent, swept fin tips, tube fins or pods
         reaching behind the body's aft end included (OpenRocket's FlightConfiguration.getLength, its components'

@@ -671,8 +671,7 @@ def _heavy_bare_masses(rocket: Rocket) -> list[Finding]:
     if written_unit(rocket) is None or rocket.mesh is not None or rocket.mass_unit not in SMALLER_MASS:
         return []
     big, small = rocket.mass_unit, SMALLER_MASS[rocket.mass_unit]
-    motor = motor_part(rocket, None)
-    flown = sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+    flown = _launch_kg(rocket)
     for m in rocket.masses:
         rest = flown - m.mass
         if m.origin != "given" or m.bare_in != big or not rest > 0 or m.mass <= (1.0 + WHOLE_MASS) * rest:
@@ -2127,6 +2126,11 @@ def solid_shells(rocket: Rocket, uppers=()) -> list[Finding]:
                     MASS_MARGIN, "cal", "at_most")]
 
 
+def _meet(r1: float, r2: float) -> bool:
+    """Whether two body parts' radii at a joint meet (within DIAMETER_STEP)."""
+    return abs(r1 - r2) <= DIAMETER_STEP * max(r1, r2)
+
+
 def _steps(rocket: Rocket) -> list[Finding]:
     """Neighbouring body parts that do not meet: a step in diameter with no transition between them. Barrowman's
     sum, as OpenRocket's, gives the step no lift, where a transition of no length would give it CNα = 2·(d2² −
@@ -2135,7 +2139,7 @@ def _steps(rocket: Rocket) -> list[Finding]:
     aft, understated. The physics is left as OpenRocket's; the warning says by about how much, at the CP of the
     analysis's default Mach, and that a transition is what to model."""
     steps = [(fore, aft) for fore, aft in zip(rocket.body, rocket.body[1:])
-             if abs(fore.r_aft - aft.r_fore) > DIAMETER_STEP * max(fore.r_aft, aft.r_fore)]
+             if not _meet(fore.r_aft, aft.r_fore)]
     if not steps:
         return []
     moved = _step_shifts(rocket, steps)
@@ -2163,16 +2167,13 @@ def _swapped_ends(rocket: Rocket) -> list[Finding]:
     passes and that one does not, one reading is GO and the other NO-GO (``Finding.undecided``)."""
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
         return []
-
-    def meet(r1: float, r2: float) -> bool:
-        return abs(r1 - r2) <= DIAMETER_STEP * max(r1, r2)
     out = []
     for i, t in enumerate(rocket.body):
-        if t.kind != "transition" or meet(t.r_fore, t.r_aft) or i == 0:
+        if t.kind != "transition" or _meet(t.r_fore, t.r_aft) or i == 0:
             continue
         fore, aft = rocket.body[i - 1], rocket.body[i + 1] if i + 1 < len(rocket.body) else None
-        written = meet(fore.r_aft, t.r_fore) and (aft is None or meet(t.r_aft, aft.r_fore))
-        swapped = meet(fore.r_aft, t.r_aft) and (aft is None or meet(t.r_fore, aft.r_fore))
+        written = _meet(fore.r_aft, t.r_fore) and (aft is None or _meet(t.r_aft, aft.r_fore))
+        swapped = _meet(fore.r_aft, t.r_aft) and (aft is None or _meet(t.r_fore, aft.r_fore))
         if written or not swapped:
             continue
         turned = replace(t, r_fore=t.r_aft, r_aft=t.r_fore)

@@ -18,6 +18,10 @@ from ..aero.lateral import turns_with_roll
 WORDS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight")
 
 
+# Fin sets whose roots start within this share of the root chord stand at one station (inputs/mesh/fins.STAGGER)
+ONE_STATION = 0.05
+
+
 def _count(n: int) -> str:
     return WORDS[n] if n < len(WORDS) else str(n)
 
@@ -46,11 +50,10 @@ def pin_roll(rocket, roll: float, view: str | None = "on the cutout") -> str:
         return ""
     # Sets at one station are one ring of fins on the pin (a mesh's fins of two sizes, split into a set per size:
     # 3 + 3 interleaved were said as "one fin at 10° to the pin, one at 50°, one at 70°", three of the six).
-    # One station: roots starting within 5 % of the root chord (the mesh reader's staggered-fin rule).
     rings: list[list] = []
     for fins in rocket.fins:
         ring = next((r for r in rings if abs(fins.x_root_le - r[0].x_root_le)
-                     <= 0.05 * max(fins.root_chord, r[0].root_chord)), None)
+                     <= ONE_STATION * max(fins.root_chord, r[0].root_chord)), None)
         if ring is None:
             rings.append([fins])
         else:
