@@ -12,6 +12,9 @@ import numpy as np
 from ..outputs import atomic_path
 
 
+SIGMA_LINES = ("-", "-.", ":")   # 1σ, 2σ, 3σ
+
+
 def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, title: str,
                     staged: bool = False) -> None:
     """``staged``: a design flown staged (its upper configurations' margins in the smallest too)."""
@@ -53,7 +56,8 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
         # the patch's angle is counter-clockwise from east; the ellipse's bearing is clockwise from north
         ground.add_patch(Ellipse((e["east"], e["north"]), 2 * e["semi_major"], 2 * e["semi_minor"],
                                  angle=90.0 - e["bearing_deg"], fill=False, color="tab:orange",
-                                 linewidth=1.6 - 0.3 * e["sigma"],
+                                 # one colour, told apart by line (the extent's green is dashed)
+                                 linewidth=1.6 - 0.3 * e["sigma"], linestyle=SIGMA_LINES[(e["sigma"] - 1) % 3],
                                  label=f"{e['sigma']}σ normal fit: holds {100 * e['holds']:.0f} % "
                                        f"({share_text(e)} if normal)"))
     if facts.get("landing_ellipses"):   # what the sample shows, beside the fit (none lands upwind in a wind ≥ 0)
