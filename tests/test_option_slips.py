@@ -86,18 +86,19 @@ def test_a_bare_wind_height_is_in_the_design_unit_as_its_launch_table_reads_it(r
 @pytest.mark.parametrize("number", ["1000", "5000", "2500"])
 def test_a_bare_wind_height_in_range_in_a_mm_file_is_asked_as_one_out_of_range_is(run_cli, write_design, number):
     """`--wind-height 1000` in the mm Alpha flew 1 m (α 14.0° at rail exit, not the 10.2° of 10 m) where a bare
-    300 (300 mm) was asked 'did you mean "300 ft"?': a height is given in metres or feet, in range or not."""
+    300 (300 mm) was asked 'did you mean "300 ft"?': a height is given in metres or feet, in range or not. Where
+    neither fits, the design's own reading is offered in metres too (a 1 m handheld reading is what it likely means)."""
     line = refused(run_cli, "fly", ALPHA, "--wind", "5", "--wind-height", number)
     metres = float(number) / 1000
     assert line.endswith(f'--wind-height: a bare {number} reads as {number} mm ({metres:.3g} m), the design\'s length '
                          f'unit, but the height a wind speed is measured at is given in metres or feet: give its unit, '
-                         f'"{number} mm"'), line
+                         f'"{metres:.3g} m" or "{number} mm"'), line
     in_file = write_design(ALPHA.read_text().replace('file = "Estes_C6.eng"', 'designation = "C6"')
                            + f'\n[launch]\nwind = 5\nwind_height = {number}\n')
     assert refused(run_cli, "fly", in_file).endswith(f'launch.wind_height: a bare {number} reads as {number} mm '
                                                      f'({metres:.3g} m), the design\'s length unit, but the height a '
                                                      f'wind speed is measured at is given in metres or feet: give its '
-                                                     f'unit, "{number} mm"')
+                                                     f'unit, "{metres:.3g} m" or "{number} mm"')
     code, out, err = run_cli("fly", ALPHA, "--wind", "5", "--wind-height", f"{number} mm")
     assert code == 0 and f"at {metres:g} m" in out, err
 

@@ -318,7 +318,8 @@ def bare_height_asked(number: float, length_unit: str, plausible: Range) -> str 
         return None
     fits = sorted((u for u in HEIGHTS if plausible.low <= number * units.LENGTH[u] <= plausible.high),
                   key=lambda u: (u == "ft") != (length_unit in IMPERIAL))
-    said = " or ".join(f'"{number:g} {u}"' for u in fits + [length_unit])
+    # none fits in metres or feet (a bare 1000 in a mm file): the design's own reading said in metres too
+    said = " or ".join(([f'"{number:g} {u}"' for u in fits] or [f'"{metres:.3g} m"']) + [f'"{number:g} {length_unit}"'])
     return (f"a bare {number:g} reads as {number:g} {length_unit} ({metres:.3g} m), the design's length unit, but "
             f"{plausible.what} is given in metres or feet: give its unit, {said}")
 
