@@ -173,3 +173,11 @@ def test_a_delay_that_is_no_time_says_p_is_taken_too(run_cli):
     assert code == 2 and "'' is not a number with a unit (such as \"5 s\"), or P for a plugged motor" in err, err
     code, out, err = run_cli("fly", ALPHA, "--delay", "99")
     assert code == 2 and "or P" not in err, err
+
+
+def test_every_maker_code_of_the_bundled_database_is_a_makers_name():
+    """The database file's GM (Gorilla's curves, as GR_*.eng) and RTW (headed "RATT Works") were listed as makers of
+    their own: `motors H186` showed the H186RT twice, as Gorilla Rocket Motors and as GM."""
+    codes = {m.manufacturer for m in motors.library() if m.source.endswith("thrustcurve-database.eng")}
+    assert not {"GM", "RTW"} & codes, codes
+    assert {"Gorilla Rocket Motors", "RATT Works"} <= codes

@@ -401,3 +401,23 @@ def test_an_upper_stage_s_margin_resting_on_a_subsonic_leading_edge_s_strip_lift
     monkeypatch.setattr(checks, "edge_bound_margin", bound)
     row = next(c for c in windtunnel.assess(EXAMPLES / "two_stage.toml").checks if c.name == "margin_stage_1")
     assert row.status == "warn" and "0.40 cal, below the 1 cal required" in row.message and seen, row
+
+
+def test_the_subsonic_edge_warning_names_fins_aft_of_the_cg_not_a_canard_ahead_of_it():
+    """The bound takes only the fins aft of the CG, but its warning named the first fin set with a subsonic leading
+    edge: a swept canard ahead of the CG, whose lift lowers no margin, was named for the tail fins' doubt."""
+    from conftest import EXAMPLES
+    from windtunnel.aero.barrowman import edge_bound_margin, edge_lift
+    text = (EXAMPLES / "supersonic.toml").read_text()
+    for field, value in (("root_chord", 220), ("tip_chord", 10), ("span", 60), ("sweep", 210)):
+        text = text.replace(next(ln for ln in text.splitlines() if ln.startswith(f"{field} =")), f"{field} = {value}")
+    canard = ('[[fins]]\nname = "canards"\ncount = 4\nroot_chord = 60\ntip_chord = 10\nspan = 30\nsweep = 100\n'
+              'thickness = 2\nmaterial = "fibreglass"\nposition = 350\n\n')
+    rocket = from_dict(__import__("tomllib").loads(text.replace("[[fins]]", canard + "[[fins]]", 1)), "<canard>",
+                       base=EXAMPLES)
+    mach = 2.16
+    canards, tail = rocket.fins
+    assert canards.name == "canards"
+    cg = barrowman(rocket, mach).cp - 1.2 * rocket.reference_diameter
+    assert [f for f, _, _ in edge_lift(rocket, mach)] == [canards, tail]   # both edges subsonic here
+    assert edge_bound_margin(rocket, mach, cg)[1] is tail

@@ -166,11 +166,7 @@ def cp_edge_bound(rocket: Rocket, mach: float, cg: float) -> float | None:
     """The CP at ``mach`` with each fin set of ``edge_lift`` aft of ``cg`` lifting its linear-theory fraction (less
     lift aft of the CG: a lower bound on the margin; a canard's is left as it is, its lift lowering none); None
     where no such fin set's leading edge is subsonic there."""
-    found = edge_lift(rocket, mach)
-    if not found:
-        return None
-    aft = {id(c.part) for c in barrowman(rocket, mach).components if c.cp > cg}
-    ratios = {id(f): r for f, r, _ in found if id(f) in aft}
+    ratios = {id(f): r for f, r, _ in _edge_lift_aft(rocket, mach, cg)}
     if not ratios:
         return None
     # in the transonic blend (to Mach 1.5) only its rise toward the overstated Mach 1.5 value is in doubt: the fins
@@ -183,13 +179,23 @@ def cp_edge_bound(rocket: Rocket, mach: float, cg: float) -> float | None:
     return sum(cn * x for cn, x in parts) / total if total > 0 else None
 
 
+def _edge_lift_aft(rocket: Rocket, mach: float, cg: float) -> list[tuple[FinSet, float, float]]:
+    """``edge_lift``'s fin sets whose CP is aft of ``cg`` (a canard's lift lowers no margin)."""
+    found = edge_lift(rocket, mach)
+    if not found:
+        return []
+    aft = {id(c.part) for c in barrowman(rocket, mach).components if c.cp > cg}
+    return [e for e in found if id(e[0]) in aft]
+
+
 def edge_bound_margin(rocket: Rocket, mach: float, cg: float) -> tuple[float, FinSet, float, float] | None:
-    """(the margin in calibers with ``cp_edge_bound``'s CP, and the first ``edge_lift`` fin set, its ratio and sweep in
-    degrees) at ``mach`` with the CG at ``cg``; None where no fin set aft of the CG has a subsonic leading edge."""
+    """(the margin in calibers with ``cp_edge_bound``'s CP, and the first such fin set aft of the CG, its ratio and
+    sweep in degrees) at ``mach`` with the CG at ``cg``; None where no fin set aft of the CG has a subsonic leading
+    edge."""
     bound = cp_edge_bound(rocket, mach, cg)
     if bound is None:
         return None
-    return ((bound - cg) / rocket.reference_diameter, *edge_lift(rocket, mach)[0])
+    return ((bound - cg) / rocket.reference_diameter, *_edge_lift_aft(rocket, mach, cg)[0])
 
 
 def _aspect_ratio(pf) -> float:

@@ -323,6 +323,8 @@ MAKER_SPELLINGS = {
     "contrail rockets": "Contrail", "kosdon by aerotech": "Kosdon by AeroTech", "ellis mountain": "Ellis Mountain",
     "gorilla rocket motors": "Gorilla Rocket Motors", "gorilla motors": "Gorilla Rocket Motors",
     "gorilla": "Gorilla Rocket Motors", "ratt works": "RATT Works", "roadrunner rocketry": "Roadrunner",
+    # (the database file's own codes: its GM entries are GR_*.eng's curves, its RTW ones headed "RATT Works")
+    "gm": "Gorilla Rocket Motors", "rtw": "RATT Works",
     "amw/prox": "AMW ProX", "amw prox": "AMW ProX", "srs": "Sky Ripper Systems",
     "sky ripper systems": "Sky Ripper Systems", "west coast hybrids": "West Coast Hybrids", "wch": "West Coast Hybrids",
     "propulsion polymers": "Propulsion Polymers",
