@@ -82,7 +82,7 @@ def test_a_staged_fly_json_carries_the_text_s_warnings(run_cli):
     ("Loki J320-LR-8", "J320-LR", "Loki Research"), ("Ellis J110", "J110", "Ellis Mountain"),
     ("Sky Ripper J261", "J261", "Sky Ripper Systems"), ("Gorilla K327WC", "K327WC", "Gorilla Rocket Motors"),
     ("PML G40W-7", "G40W", "Public Missiles"), ("WECO C6-5", "C6", "WECO Feuerwerk"),
-    ("RATT Works H70H", "H70H", "RTW"), ("KBA K1750R", "K1750R", "Kosdon by AeroTech"),
+    ("RATT Works H70H", "H70H", "RATT Works"), ("KBA K1750R", "K1750R", "Kosdon by AeroTech"),
     ("AMW K605RR", "K605RR", "Animal Motor Works"), ("Estes Industries C6-5", "C6", "Estes")])
 def test_a_maker_by_its_short_name_names_its_motor(name, designation, maker):
     """Each was refused ("no motor '…' in the bundled library: give its thrust-curve file instead") though the
