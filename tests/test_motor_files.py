@@ -284,9 +284,49 @@ def test_every_catalogue_motor_but_three_broken_files_is_in_its_designations_cla
     from conftest import EXAMPLES
     rocket = load(EXAMPLES / "alpha.toml")
     found = {m.designation: [f.status for f in motor_curve(dataclasses.replace(
-        rocket, motor=dataclasses.replace(rocket.motor, motor=m)))] for m in motors.library()}
+        rocket, motor=dataclasses.replace(rocket.motor, motor=m))) if f.unit != "s"]    # (propellant: below)
+             for m in motors.library()}
     assert {name: statuses for name, statuses in found.items() if statuses} == {
         "J425BS": ["fail"], "K520F": ["warn"], "J3354-15A": ["warn"], "K1750R": ["warn"]}   # (K1750R: not closed)
+
+
+def _curve_findings(motor, rocket=None):
+    import dataclasses
+
+    from windtunnel import load
+    from windtunnel.plausibility import motor_curve
+    from conftest import EXAMPLES
+    rocket = rocket or load(EXAMPLES / "alpha.toml")
+    return motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor)))
+
+
+def test_a_propellant_mass_too_small_for_the_curve_is_said():
+    """The catalogue's Cesaroni J210 flew its .eng's 82.7 g of propellant for 836 N·s (1,031 s of specific
+    impulse; its .rse gives 439 g, the database 396 g) without a word: from burnout the flight carried some 300 g
+    that had burned (analyze: burnout 1,624 g, 1.65 cal, 5.4 m/s descent; with the database's masses 1,311 g,
+    2.29 cal, 4.8 m/s). A propellant mass giving more than 300 s is now a motor_curve warning naming the file, the
+    bound and the other files' masses; a Contrail hybrid's says its oxidiser may be left out."""
+    import dataclasses
+
+    from windtunnel.plausibility import PROPELLANT_ISP
+    (j210,) = [m for m in motors.library() if m.designation == "J210" and m.manufacturer == "Cesaroni"]
+    isp = j210.total_impulse / (j210.propellant_mass * motors.G0)
+    (f,) = [f for f in _curve_findings(j210) if f.limit == f"≤ {PROPELLANT_ISP:.0f} s"]
+    assert f.status == "warn" and f.number == pytest.approx(isp) and isp > 1000
+    assert "Cesaroni_J210.eng" in f.message and "82.7 g of propellant" in f.message
+    assert "396–439 g (Cesaroni_J210.rse, thrustcurve-database.eng)" in f.message
+    least = j210.total_impulse / (motors.G0 * PROPELLANT_ISP)
+    assert f"at least {(least - j210.propellant_mass) * 1000:.3g} g the motor has burned" in f.message
+    (i727,) = [m for m in motors.library() if m.designation == "I727"]
+    (h,) = [f for f in _curve_findings(i727) if f.limit == f"≤ {PROPELLANT_ISP:.0f} s"]
+    assert "hybrid" in h.message and "Contrail_I727.rse" in h.message and "bundled files" not in h.message
+    # The same motor's file with its propellant as the .rse gives it (439 g: 194 s) says nothing of it.
+    fixed = dataclasses.replace(j210, propellant_mass=0.439)
+    assert not [f for f in _curve_findings(fixed) if f.limit == f"≤ {PROPELLANT_ISP:.0f} s"]
+    # Over the catalogue: its solid motors' files under 300 s but four (99 % under 248 s); the rest are hybrids.
+    flagged = {(m.manufacturer, m.designation) for m in motors.library() if m.propellant_mass > 0
+               and m.total_impulse > m.propellant_mass * motors.G0 * PROPELLANT_ISP}
+    assert {d for maker, d in flagged if maker != "Contrail"} == {"J210", "N1100", "L1040LR", "J228"}
 
 
 def test_a_file_of_several_motors_is_refused_naming_them(tmp_path, run_cli):

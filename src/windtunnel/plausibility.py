@@ -1418,7 +1418,7 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
                            "carry propellant that has burned (a lower apogee, a smaller burnout margin)"))
     named = named_class(motor.designation)
     if named is None:
-        return out
+        return out + _propellant_impulse(motor)
     off = impulse_class_number(motor.total_impulse) - named[0]
     if abs(off) >= CLASS_SLIP:
         which = "below" if off < 0 else "above"
@@ -1427,7 +1427,49 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
                               f"{motor.impulse_class}), {abs(off)} classes {which} the {named[1]} its designation "
                               f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
                               motor.total_impulse, None, "N·s")]
-    return out + _named_mismatch(motor, named)
+    # (a curve two classes off is in other units or another motor's: its impulse says nothing of the propellant)
+    return out + _named_mismatch(motor, named) + _propellant_impulse(motor)
+
+
+# s: the most impulse a kilogram of propellant gives, over standard gravity. The best amateur propellants give about
+# 250–265 s at sea level (Sutton & Biblarz, Rocket Propulsion Elements); of the bundled solid motors' files 99 % lie
+# under 248 s and all but five under 285 s. Above it the file's propellant mass is too small: the Cesaroni J210 .eng's
+# 82.7 g for 836 N·s (1,031 s; its .rse gives 439 g), thrustcurve.org's Contrail hybrids' fuel grain without the
+# nitrous oxide burned with it (the I727's 22 g for 616 N·s). Flown so, the burned propellant rides on to apogee.
+PROPELLANT_ISP = 300.0
+
+
+def _propellant_impulse(motor) -> list[Finding]:
+    """A warning where the motor's curve gives more impulse per kilogram of its file's propellant than any
+    propellant gives (``PROPELLANT_ISP``): from burnout the flight carries mass the motor has burned."""
+    from .inputs.motors import G0, file_name
+    propellant, impulse = motor.propellant_mass, motor.total_impulse
+    if not propellant > 0 or not impulse > propellant * G0 * PROPELLANT_ISP:
+        return []
+    isp, least = impulse / (propellant * G0), impulse / (G0 * PROPELLANT_ISP)
+    hybrid = ("; a hybrid's file may give its fuel alone, not the oxidiser burned with it"
+              if motor.case == "hybrid" else "")
+    return [Finding("motor_curve", "warn", f"{isp:.0f} s", f"≤ {PROPELLANT_ISP:.0f} s",
+                    f"the {motor.designation}'s file ({file_name(motor) or 'its file'}) gives {propellant * 1000:.3g} g "
+                    f"of propellant for its curve's {impulse:.4g} N·s: {isp:.0f} s of specific impulse, more than any "
+                    f"propellant gives ({PROPELLANT_ISP:.0f} s at most: at least {least * 1000:.3g} g burns){hybrid}"
+                    f"{_propellant_elsewhere(motor)}; flown as written, from burnout on the rocket carries at least "
+                    f"{(least - propellant) * 1000:.3g} g the motor has burned (a burnout margin, apogee and descent "
+                    "rate of a heavier rocket)", isp, PROPELLANT_ISP, "s", "at_most")]
+
+
+def _propellant_elsewhere(motor) -> str:
+    """"; its other files give 396–439 g (…)": the bundled files of ``motor`` whose propellant masses can be."""
+    from .inputs.motor_catalogue import SAME_LENGTH, by_identity, identity
+    from .inputs.motors import G0, file_name
+    files = {file_name(m): m.propellant_mass for m in by_identity().get(identity(motor), ())
+             if abs(m.length - motor.length) <= SAME_LENGTH and m.propellant_mass > 0
+             and m.total_impulse <= m.propellant_mass * G0 * PROPELLANT_ISP}
+    if not files:
+        return ""
+    lo, hi = min(files.values()) * 1000, max(files.values()) * 1000
+    said = f"{lo:.3g}–{hi:.3g} g" if hi > lo else f"{lo:.3g} g"
+    return f"; the bundled files of the {motor.manufacturer} {motor.designation} give {said} ({', '.join(files)})"
 
 
 # A motor file's masses against the bundled catalogue's files of that motor (maker, designation, diameter and length:
