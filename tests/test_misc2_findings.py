@@ -36,6 +36,22 @@ def test_fly_max_speed_and_max_q_are_the_climbs_a_faster_fall_before_ejection_na
     assert f["fall_before_ejection"] is None and f["ascent_max_speed"] == f["max_speed"]
 
 
+def test_a_fall_to_the_ground_with_nothing_deployed_is_not_called_the_fall_to_ejection(run_cli, tmp_path):
+    # Alpha + 250 g of lead on a C6-7: the charge would fire at 8.9 s, after it has landed. fly said "fall to
+    # ejection … what the deployment meets" beside "impact speed … (nothing deployed)": no deployment meets it
+    heavy = tmp_path / "heavy.toml"
+    heavy.write_text((EXAMPLES / "alpha.toml").read_text(encoding="utf-8") + LEAD, encoding="utf-8")
+    code, out, err = run_cli("fly", str(heavy), "--motor", "C6-7", "--json")
+    assert code == 0, err
+    f = json.loads(out)["flight"]
+    assert f["ejection"] is None and f["fall_before_ejection"] is not None
+    code, out, err = run_cli("fly", str(heavy), "--motor", "C6-7")
+    rows = [s.strip() for s in out.splitlines()]
+    assert not any(s.startswith("fall to ejection") or "what the deployment meets" in s for s in rows)
+    assert any(s.startswith("impact speed") and f"{f['landing']['speed']:.1f} m/s (nothing deployed)" in s
+               for s in rows)
+
+
 def test_a_sheet_material_on_a_mesh_drawn_solid_says_it_weighs_a_solid_block(run_cli, tmp_path):
     # meshes/alpha.stl is drawn solid: --material cardboard weighed it as a solid card block (81.5 g) unsaid, what
     # no card rocket is; its 1 mm walls weigh what --wall "1 mm" --infill 0 gives. Drawn as a 1 mm tube with a

@@ -895,7 +895,9 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
             row(label, f"{where}{_cal(rocket, p.margin_calibers)} ({_cg_word(rocket)} {units.to(p.cg, lu):.4g} "
                        f"{lu}, CP {units.to(p.cp, lu):.4g} {lu})")
     row("max acceleration", f"{f.max_acceleration:.0f} m/s² ({f.max_acceleration / 9.80665:.1f} g)")
-    if f.fall is not None:   # a late ejection's fall outran the climb: what the deployment meets, not the climb
+    # a late ejection's fall outran the climb: what the deployment meets, not the climb (with nothing deployed
+    # before landing, the impact row below says it)
+    if f.fall is not None and f.ejection is not None:
         row("fall to ejection", f"{f.fall.speed:.1f} m/s at {f.fall.time:.2f} s, {f.fall.altitude:.0f} m "
                                 f"({f.fall.time - (f.coast_apogee or f.apogee).time:.2f} s after apogee): faster "
                                 "than the climb, what the deployment meets")
