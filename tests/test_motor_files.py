@@ -329,6 +329,28 @@ def test_a_propellant_mass_too_small_for_the_curve_is_said():
     assert {d for maker, d in flagged if maker != "Contrail"} == {"J210", "N1100", "L1040LR", "J228"}
 
 
+def test_a_hybrids_propellant_mass_too_large_for_its_curve_is_said():
+    """Contrail_G234.rse gives 498 g of its 544 g hybrid as propellant for 118 N·s (24 s of specific impulse): the
+    flight shed it all, leaving a 46 g motor at burnout, on the unsafe side (the burnout margin larger, the descent
+    slower). A hybrid (no delay or ejection charge counted in its propellant, as a black-powder file's is) under
+    80 s now warns, saying how much lighter the burnout rocket is flown than the motor leaves it; a black-powder
+    motor's low figure (Quest's A8, 30 s) does not."""
+    import dataclasses
+
+    from windtunnel.plausibility import HYBRID_ISP
+    (g234,) = [m for m in motors.library() if m.designation == "G234"]
+    assert g234.case == "hybrid"
+    (f,) = [f for f in _curve_findings(g234) if f.unit == "s"]
+    most = g234.total_impulse / (motors.G0 * HYBRID_ISP)
+    assert f.status == "warn" and f.limit == f"≥ {HYBRID_ISP:.0f} s" and f.comparison == "at_least"
+    assert "Contrail_G234.rse" in f.message and "498 g of propellant" in f.message
+    assert f"at least {(g234.propellant_mass - most) * 1000:.3g} g less than the motor leaves it" in f.message
+    # the same numbers in a file that does not say hybrid are no hybrid's: a black-powder file's may be so low
+    assert not [f for f in _curve_findings(dataclasses.replace(g234, case="")) if f.unit == "s"]
+    (a8,) = [m for m in motors.library() if m.designation == "A8" and m.manufacturer == "Quest"]
+    assert a8.total_impulse < a8.propellant_mass * motors.G0 * 40 and not _curve_findings(a8)
+
+
 def test_a_file_of_several_motors_is_refused_naming_them(tmp_path, run_cli):
     """`--motor two.eng` with Estes' C6 and B4 in one file flew the C6 silently; one file per motor is what
     every published file is (none of the bundled archive's 1,700 holds two designations)."""

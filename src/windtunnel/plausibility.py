@@ -1437,25 +1437,42 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
 # 82.7 g for 836 N·s (1,031 s; its .rse gives 439 g), thrustcurve.org's Contrail hybrids' fuel grain without the
 # nitrous oxide burned with it (the I727's 22 g for 616 N·s). Flown so, the burned propellant rides on to apogee.
 PROPELLANT_ISP = 300.0
+# s: the least a hybrid's propellant gives. Nitrous-oxide hybrids deliver about 150–230 s (Sutton & Biblarz), and a
+# hybrid carries no delay or ejection charge to count in with it (black-powder files' propellant does: Estes' 1/2A6
+# 44 s, Quest's A8 30 s); under this, more than half its propellant is no propellant. Contrail_G234.rse gives 498 g
+# of its 544 g motor for 118 N·s (24 s): flown so, the burnout rocket is some 350 g lighter than the motor leaves it.
+HYBRID_ISP = 80.0
 
 
 def _propellant_impulse(motor) -> list[Finding]:
     """A warning where the motor's curve gives more impulse per kilogram of its file's propellant than any
-    propellant gives (``PROPELLANT_ISP``): from burnout the flight carries mass the motor has burned."""
+    propellant gives (``PROPELLANT_ISP``): from burnout the flight carries mass the motor has burned; or, for a
+    hybrid, less than any hybrid's (``HYBRID_ISP``): from burnout the flight has shed mass the motor keeps."""
     from .inputs.motors import G0, file_name
     propellant, impulse = motor.propellant_mass, motor.total_impulse
-    if not propellant > 0 or not impulse > propellant * G0 * PROPELLANT_ISP:
+    if not propellant > 0 or not impulse > 0:
         return []
-    isp, least = impulse / (propellant * G0), impulse / (G0 * PROPELLANT_ISP)
-    hybrid = ("; a hybrid's file may give its fuel alone, not the oxidiser burned with it"
-              if motor.case == "hybrid" else "")
-    return [Finding("motor_curve", "warn", f"{isp:.0f} s", f"≤ {PROPELLANT_ISP:.0f} s",
+    isp = impulse / (propellant * G0)
+    hybrid = motor.case == "hybrid"
+    if isp > PROPELLANT_ISP:
+        bound, least = PROPELLANT_ISP, impulse / (G0 * PROPELLANT_ISP)
+        said = (f"more than any propellant gives ({bound:.0f} s at most: at least {least * 1000:.3g} g burns)"
+                + ("; a hybrid's file may give its fuel alone, not the oxidiser burned with it" if hybrid else ""))
+        flown = (f"carries at least {(least - propellant) * 1000:.3g} g the motor has burned (a burnout margin, "
+                 "apogee and descent rate of a heavier rocket)")
+    elif hybrid and isp < HYBRID_ISP:
+        bound, most = HYBRID_ISP, impulse / (G0 * HYBRID_ISP)
+        said = (f"less than any hybrid's ({bound:.0f} s at least: at most {most * 1000:.3g} g burns; is its loaded "
+                "mass given as propellant?)")
+        flown = (f"weighs at least {(propellant - most) * 1000:.3g} g less than the motor leaves it (a larger burnout "
+                 "margin and a slower descent than it will have)")
+    else:
+        return []
+    return [Finding("motor_curve", "warn", f"{isp:.0f} s", f"{'≤' if isp > bound else '≥'} {bound:.0f} s",
                     f"the {motor.designation}'s file ({file_name(motor) or 'its file'}) gives {propellant * 1000:.3g} g "
-                    f"of propellant for its curve's {impulse:.4g} N·s: {isp:.0f} s of specific impulse, more than any "
-                    f"propellant gives ({PROPELLANT_ISP:.0f} s at most: at least {least * 1000:.3g} g burns){hybrid}"
-                    f"{_propellant_elsewhere(motor)}; flown as written, from burnout on the rocket carries at least "
-                    f"{(least - propellant) * 1000:.3g} g the motor has burned (a burnout margin, apogee and descent "
-                    "rate of a heavier rocket)", isp, PROPELLANT_ISP, "s", "at_most")]
+                    f"of propellant for its curve's {impulse:.4g} N·s: {isp:.0f} s of specific impulse, {said}"
+                    f"{_propellant_elsewhere(motor)}; flown as written, from burnout on the rocket {flown}",
+                    isp, bound, "s", "at_most" if isp > bound else "at_least")]
 
 
 def _propellant_elsewhere(motor) -> str:
@@ -1464,7 +1481,8 @@ def _propellant_elsewhere(motor) -> str:
     from .inputs.motors import G0, file_name
     files = {file_name(m): m.propellant_mass for m in by_identity().get(identity(motor), ())
              if abs(m.length - motor.length) <= SAME_LENGTH and m.propellant_mass > 0
-             and m.total_impulse <= m.propellant_mass * G0 * PROPELLANT_ISP}
+             and m.total_impulse <= m.propellant_mass * G0 * PROPELLANT_ISP
+             and not (motor.case == "hybrid" and m.total_impulse < m.propellant_mass * G0 * HYBRID_ISP)}
     if not files:
         return ""
     lo, hi = min(files.values()) * 1000, max(files.values()) * 1000
