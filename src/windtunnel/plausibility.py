@@ -1469,8 +1469,9 @@ def _propellant_impulse(motor) -> list[Finding]:
     else:
         return []
     return [Finding("motor_curve", "warn", f"{isp:.0f} s", f"{'≤' if isp > bound else '≥'} {bound:.0f} s",
-                    f"the {motor.designation}'s file ({file_name(motor) or 'its file'}) gives {propellant * 1000:.3g} g "
-                    f"of propellant for its curve's {impulse:.4g} N·s: {isp:.0f} s of specific impulse, {said}"
+                    f"the {motor.designation}'s file ({file_name(motor) or 'its file'}) gives "
+                    f"{propellant * 1000:.3g} g of propellant for its curve's {impulse:.4g} N·s: {isp:.0f} s of "
+                    f"specific impulse, {said}"
                     f"{_propellant_elsewhere(motor)}; flown as written, from burnout on the rocket {flown}",
                     isp, bound, "s", "at_most" if isp > bound else "at_least")]
 
