@@ -1418,7 +1418,7 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
                            "carry propellant that has burned (a lower apogee, a smaller burnout margin)"))
     named = named_class(motor.designation)
     if named is None:
-        return out
+        return out + _propellant_impulse(motor)
     off = impulse_class_number(motor.total_impulse) - named[0]
     if abs(off) >= CLASS_SLIP:
         which = "below" if off < 0 else "above"
@@ -1427,7 +1427,68 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
                               f"{motor.impulse_class}), {abs(off)} classes {which} the {named[1]} its designation "
                               f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
                               motor.total_impulse, None, "N·s")]
-    return out + _named_mismatch(motor, named)
+    # (a curve two classes off is in other units or another motor's: its impulse says nothing of the propellant)
+    return out + _named_mismatch(motor, named) + _propellant_impulse(motor)
+
+
+# s: the most impulse a kilogram of propellant gives, over standard gravity. The best amateur propellants give about
+# 250–265 s at sea level (Sutton & Biblarz, Rocket Propulsion Elements); of the bundled solid motors' files 99 % lie
+# under 248 s and all but five under 285 s. Above it the file's propellant mass is too small: the Cesaroni J210 .eng's
+# 82.7 g for 836 N·s (1,031 s; its .rse gives 439 g), thrustcurve.org's Contrail hybrids' fuel grain without the
+# nitrous oxide burned with it (the I727's 22 g for 616 N·s). Flown so, the burned propellant rides on to apogee.
+PROPELLANT_ISP = 300.0
+# s: the least a hybrid's propellant gives. Nitrous-oxide hybrids deliver about 150–230 s (Sutton & Biblarz), and a
+# hybrid carries no delay or ejection charge to count in with it (black-powder files' propellant does: Estes' 1/2A6
+# 44 s, Quest's A8 30 s); under this, more than half its propellant is no propellant. Contrail_G234.rse gives 498 g
+# of its 544 g motor for 118 N·s (24 s): flown so, the burnout rocket is some 350 g lighter than the motor leaves it.
+HYBRID_ISP = 80.0
+
+
+def _propellant_impulse(motor) -> list[Finding]:
+    """A warning where the motor's curve gives more impulse per kilogram of its file's propellant than any
+    propellant gives (``PROPELLANT_ISP``): from burnout the flight carries mass the motor has burned; or, for a
+    hybrid, less than any hybrid's (``HYBRID_ISP``): from burnout the flight has shed mass the motor keeps."""
+    from .inputs.motors import G0, file_name
+    propellant, impulse = motor.propellant_mass, motor.total_impulse
+    if not propellant > 0 or not impulse > 0:
+        return []
+    isp = impulse / (propellant * G0)
+    hybrid = motor.case == "hybrid"
+    if isp > PROPELLANT_ISP:
+        bound, least = PROPELLANT_ISP, impulse / (G0 * PROPELLANT_ISP)
+        said = (f"more than any propellant gives ({bound:.0f} s at most: at least {least * 1000:.3g} g burns)"
+                + ("; a hybrid's file may give its fuel alone, not the oxidiser burned with it" if hybrid else ""))
+        flown = (f"carries at least {(least - propellant) * 1000:.3g} g the motor has burned (a burnout margin, "
+                 "apogee and descent rate of a heavier rocket)")
+    elif hybrid and isp < HYBRID_ISP:
+        bound, most = HYBRID_ISP, impulse / (G0 * HYBRID_ISP)
+        said = (f"less than any hybrid's ({bound:.0f} s at least: at most {most * 1000:.3g} g burns; is its loaded "
+                "mass given as propellant?)")
+        flown = (f"weighs at least {(propellant - most) * 1000:.3g} g less than the motor leaves it (a larger burnout "
+                 "margin and a slower descent than it will have)")
+    else:
+        return []
+    return [Finding("motor_curve", "warn", f"{isp:.0f} s", f"{'≤' if isp > bound else '≥'} {bound:.0f} s",
+                    f"the {motor.designation}'s file ({file_name(motor) or 'its file'}) gives "
+                    f"{propellant * 1000:.3g} g of propellant for its curve's {impulse:.4g} N·s: {isp:.0f} s of "
+                    f"specific impulse, {said}"
+                    f"{_propellant_elsewhere(motor)}; flown as written, from burnout on the rocket {flown}",
+                    isp, bound, "s", "at_most" if isp > bound else "at_least")]
+
+
+def _propellant_elsewhere(motor) -> str:
+    """"; its other files give 396–439 g (…)": the bundled files of ``motor`` whose propellant masses can be."""
+    from .inputs.motor_catalogue import SAME_LENGTH, by_identity, identity
+    from .inputs.motors import G0, file_name
+    files = {file_name(m): m.propellant_mass for m in by_identity().get(identity(motor), ())
+             if abs(m.length - motor.length) <= SAME_LENGTH and m.propellant_mass > 0
+             and m.total_impulse <= m.propellant_mass * G0 * PROPELLANT_ISP
+             and not (motor.case == "hybrid" and m.total_impulse < m.propellant_mass * G0 * HYBRID_ISP)}
+    if not files:
+        return ""
+    lo, hi = min(files.values()) * 1000, max(files.values()) * 1000
+    said = f"{lo:.3g}–{hi:.3g} g" if hi > lo else f"{lo:.3g} g"
+    return f"; the bundled files of the {motor.manufacturer} {motor.designation} give {said} ({', '.join(files)})"
 
 
 # A motor file's masses against the bundled catalogue's files of that motor (maker, designation, diameter and length:
