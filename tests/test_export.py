@@ -177,3 +177,12 @@ def test_a_plugged_single_use_motor_is_refused_for_what_it_is(run_cli, tmp_path)
     assert code == 2 and "not a bundled motor" not in out + err
     assert "motor: the Estes C6 is flown plugged (an .ork's delay 'none'), which a design file cannot say (the C6 " \
            "is a single-use motor made with 0, 3, 5, 7 s delays, not plugged" in out + err
+
+
+def test_an_empty_or_folder_output_is_named_so_not_an_unknown_type(run_cli, tmp_path):
+    """``export -o ""`` and ``-o folder/`` read "unknown output type ''" (the suffix of "." and of a folder): the
+    README's "Writing" promises "the path is empty" and a folder named as one, as report and demo say."""
+    code, out, err = run_cli("export", ROOT / "examples" / "alpha.toml", "-o", "")
+    assert code == 2 and "the path is empty" in err and "unknown output type" not in err
+    code, out, err = run_cli("export", ROOT / "examples" / "alpha.toml", "-o", f"{tmp_path}/")
+    assert code == 2 and "directory" in err and "unknown output type" not in err

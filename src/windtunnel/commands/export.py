@@ -7,7 +7,7 @@ import click
 
 from ..errors import InputError
 from ..meshing import write_mesh
-from .common import MeshUnit, check_outputs, input_files, refused
+from .common import MeshUnit, check_outputs, check_target, input_files, refused
 
 MESH_SUFFIXES = (".stl", ".obj", ".ply")
 
@@ -24,6 +24,7 @@ def command(design, output, unit, config):
     """Write DESIGN as a watertight mesh (profiles revolved, fins as plates) or as a design file."""
     from ..inputs import load
 
+    check_target("-o", output)   # an empty path or a folder said as such, not as "unknown output type ''"
     out = Path(output)
     suffix = out.suffix.lower()
     if suffix not in MESH_SUFFIXES + (".toml",):
