@@ -317,3 +317,12 @@ def test_a_motor_file_named_with_its_delay_flies_it(run_cli, tmp_path):
     code, out, err = run_cli("fly", other, "--motor", tmp_path / "C6-5.eng", "--delay", "7")
     assert code == 0 and "delay 7 s, " in out, err
     assert "no delay given" in run_cli("fly", other)[1]   # (Estes_C6.eng lists 0-3-5-7: its best flown)
+
+
+def test_a_maker_in_the_designation_and_another_in_manufacturer_names_the_maker_once(run_cli, tmp_path):
+    """``designation = "Estes C6-5"`` with ``manufacturer = "AeroTech"`` read "no AeroTech Estes C6-5 …; the Estes
+    Estes C6-5 is": the maker typed in the designation is said once."""
+    path = alpha(tmp_path, ('file = "Estes_C6.eng"', 'designation = "Estes C6-5"\nmanufacturer = "AeroTech"'))
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and "Estes Estes" not in err
+    assert "no AeroTech C6-5 in the bundled library; the Estes C6-5 is: give manufacturer = \"Estes\"" in err

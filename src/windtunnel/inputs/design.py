@@ -1587,6 +1587,7 @@ def _of_another_maker(designation: str, maker: str | None) -> str:
         other = motors.find(designation)[0].manufacturer if maker else None
     except KeyError:
         other = None
+    designation = motors.without_maker(designation)   # "Estes C6-5": the maker said once, not "the Estes Estes C6-5"
     return (f"no {maker} {designation} in the bundled library; the {other} {designation} is: give manufacturer = "
             f"\"{other}\", or leave it out") if other else ""
 

@@ -468,6 +468,11 @@ def _named_product(motor: Motor) -> bool:
     return named is not None and motor.delays == (f"{named:g}",)
 
 
+def without_maker(designation: str) -> str:
+    """``designation`` without the maker it starts with: "Estes C6-5" → "C6-5" (``_split_maker``)."""
+    return _split_maker(designation.strip())[1] or designation
+
+
 def _split_maker(text: str) -> tuple[str | None, str]:
     """(the maker ``text`` starts with, by any name its motors answer to (motor_makers.py), the rest): "Estes C6-5"
     → ("Estes", "C6-5"), "Loki J320-LR-8" → ("Loki Research", "J320-LR-8"); (None, text). The most words that
