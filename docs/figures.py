@@ -1,6 +1,7 @@
 """Remake the README's pictures that are not one command's output: docs/demo-frame.png (a frame of
 `windtunnel demo -o pivot.gif`) and docs/worksheet-pages.png (pages 2, 4 and 6 of `windtunnel worksheet
-examples/alpha.toml -o sheet.pdf`, side by side). Run from the checkout: python docs/figures.py
+examples/alpha.toml -o sheet.pdf`, side by side), and docs/flight-wind.png (the README's `fly --wind "5 m/s"
+--wind-from 270 --turbulence 10% --plot flight.png`, written there). Run from the checkout: python docs/figures.py
 (docs/dispersion.png and docs/sweep_map.png are the README's own `--plot docs/…` commands.)"""
 import subprocess
 import sys
@@ -42,7 +43,13 @@ def worksheet_pages(out: Path) -> None:
     sheet.save(DOCS / "worksheet-pages.png", optimize=True)
 
 
+def flight_wind() -> None:
+    windtunnel("fly", "examples/alpha.toml", "--wind", "5 m/s", "--wind-from", "270", "--turbulence", "10%",
+               "--plot", str(DOCS / "flight-wind.png"))
+
+
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
         demo_frame(Path(tmp))
         worksheet_pages(Path(tmp))
+    flight_wind()
