@@ -220,6 +220,55 @@ def test_a_whole_mm_file_labelled_in_or_cm_is_named_by_its_motor(run_cli, tmp_pa
         assert "NO-GO" in ready_line(out)
 
 
+INCH_KIT = """name = "inch kit"
+units = { length = "cm", mass = "oz" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 2.75
+diameter = 0.976
+thickness = 0.06
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 7.75
+diameter = 0.976
+thickness = 0.02
+material = "cardboard"
+[[fins]]
+kind = "trapezoidal"
+count = 3
+root_chord = 2
+tip_chord = 1.25
+span = 2
+sweep = 0.75
+thickness = 0.0625
+material = "balsa"
+[motor]
+designation = "C6-5"
+mount_diameter = 0.736
+[recovery]
+kind = "parachute"
+diameter = 12
+"""
+
+
+def test_a_whole_inch_file_labelled_cm_is_named_by_its_too_narrow_bore(run_cli, tmp_path):
+    """An inch kit's numbers under units "cm" read "The C6 is 1.8 cm wide, the motor mount's bore only 0.736 cm: it
+    does not fit", no word of the slip: its tube is as narrow, so no reading of the bore alone fits. Read as inches
+    the bore is 18.7 mm, the C6's own, and the units line is named; a bore that is just too small is not."""
+    path = tmp_path / "kit.toml"
+    path.write_text(INCH_KIT, "utf-8")
+    code, out, err = run_cli("analyze", path)
+    assert code == 0, err
+    assert "it does not fit; are the file's lengths in in, not cm? Read so the rocket is 10.5 in long, the motor " \
+        'mount\'s bore 0.736 in: change the units line to length = "in"' in ready_line(out), out
+    small = tmp_path / "small.toml"
+    small.write_text(INCH_KIT.replace('"cm"', '"in"').replace("0.736", "0.5"), "utf-8")
+    code, out, err = run_cli("analyze", small)
+    assert code == 0 and "does not fit" in ready_line(out) and "units line" not in ready_line(out), out
+
+
 def test_a_wide_tube_round_its_motor_with_no_mount_is_no_unit_slip(run_cli, tmp_path):
     """A 4 in tube round a 29 mm motor with no mount_diameter (3.5 times; in cm a 40 mm bore, and 43 cm a rocket too)
     keeps its own warning: 43 in is a usual length, so the inches are not called into question."""

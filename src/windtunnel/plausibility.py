@@ -1079,6 +1079,8 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                                   inner if inner is not None else LOOSEST_BORE * motor.diameter, exclude=u,
                                   readings=RULER_READINGS)   # (0.71 in a mm file: 0.71 in, 18.03 mm, takes an 18 mm)
         hint = f"; did you mean {units.to(bore, u):g} {fits}?" if fits else ""
+        if not hint and (whole := _file_unit_slip(rocket, motor, bore, where)) is not None:
+            hint = f"; {whole}"   # the whole file in another unit: its tube is as narrow, so no one field fits
         return [Finding("motor_fit", "fail", value, limit,
                         f"the {name} is {d} wide, {where} only {bore_said}: it does not fit{hint}",
                         **numbers)]
@@ -1147,9 +1149,11 @@ def _file_unit_slip(rocket: Rocket, motor, bore: float, where: str) -> str | Non
     file's length is past any usual rocket's and that reading's is not (the Alpha III's mm numbers under units "in":
     a 7.9 m, 323 kg rocket round an 18 mm C6 in an 18 in bore; in mm 312 mm long, an 18 mm bore). A 4 in tube round
     a 29 mm motor with no mount (3.5 times) is no slip: in cm it is 40 mm, and 43 in is a usual length. None: no
-    such reading."""
+    such reading. A bore the motor does not fit at all (an inch kit's 0.736 under units "cm") is read alike, the
+    reading taking it snugly."""
     u = written_unit(rocket)
-    if rocket.mesh is not None or u not in units.LENGTH or not bore > LOOSEST_BORE * motor.diameter:
+    narrow = bore < motor.diameter - MOTOR_FIT
+    if rocket.mesh is not None or u not in units.LENGTH or not (narrow or bore > LOOSEST_BORE * motor.diameter):
         return None
     r, usual = RANGES["rocket_length"], RANGES["usual_rocket_length"].high
     k = units.LENGTH[u]
@@ -1157,7 +1161,7 @@ def _file_unit_slip(rocket: Rocket, motor, bore: float, where: str) -> str | Non
 
     def takes(v: str) -> bool:
         read, long = bore / k * units.LENGTH[v], rocket.length / k * units.LENGTH[v]
-        loosest = LOOSEST_BORE if odd and long <= usual else WIDE_BORE
+        loosest = LOOSEST_BORE if odd and long <= usual and not narrow else WIDE_BORE
         return motor.diameter - MOTOR_FIT <= read <= loosest * motor.diameter and r.low <= long <= r.high
     fits = [v for v in RULER_READINGS if v != u and takes(v)]
     if not fits:
