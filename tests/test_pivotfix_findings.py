@@ -101,6 +101,14 @@ def test_two_fin_sets_at_one_station_are_one_ring_on_the_pin(run_cli, write_desi
     assert code == 0 and "its fins are at a 0° roll: two fins along the pin, four at 60° to it" in out, out + err
 
 
+def test_a_roll_typed_to_a_tenth_is_said_so_and_its_fins_alike(run_cli):
+    """``pivot four_fin_cone.toml --roll 45.5`` said "fins at roll 46°" and "one fin at 44° to the pin, two at 45° to
+    it, one at 46° to it": the four fins lie two at 44.5° and two at 45.5°, rounded three ways."""
+    code, out, err = run_cli("pivot", EXAMPLES / "four_fin_cone.toml", "--roll", "45.5")
+    assert code == 0 and "fins at roll 45.5°" in out, out + err
+    assert "its fins are at a 45.5° roll: two fins at 44.5° to the pin, two at 45.5° to it" in out, out
+
+
 def test_pivot_says_how_a_real_model_is_turned_for_its_roll(run_cli, write_design):
     code, out, _ = run_cli("pivot", EXAMPLES / "four_fin_cone.toml", "--roll", "0")
     assert code == 0 and "on a real pin: turn it about its length so that, seen from the side with the pin upright, " \

@@ -82,7 +82,7 @@ def table(exp, env=None, notes=()) -> str:
     from .. import units
     from ..errors import printable
     from ..pivot import high_behind_low, high_behind_low_note
-    from ..present.pin_roll import pin_roll
+    from ..present.pin_roll import degrees, pin_roll
     from ..present.report_text import cg_assumed_text
     from ..stability import cg_name, launch_state
 
@@ -102,7 +102,7 @@ def table(exp, env=None, notes=()) -> str:
     lines += [f"  the pivot experiment: α {math.degrees(s.alpha[0]):g}–{math.degrees(s.alpha[-1]):g}° "
              f"({len(s.alpha)} angles), {len(s.pivots)} pivots from {f(s.pivots[0])} to {f(s.pivots[-1])}",
              f"  model: body crossflow η·C_dc = {m.eta:.3g}·{m.coefficients.cdc:g}, "
-             + (f"fin C_N90 = {m.coefficients.fin_cn90:g}, fins at roll {math.degrees(m.roll):.0f}°"
+             + (f"fin C_N90 = {m.coefficients.fin_cn90:g}, fins at roll {degrees(math.degrees(m.roll))}"
                 if r.fins or r.tube_fins or any(p.fins for p in r.pods) else "no fins"),
              *([f"  on a real pin: {turn} (the CP changes with roll)"] if turn else []),
              "", f"  {'pivot from':>12}{'to':>12}   behaviour"]

@@ -26,14 +26,27 @@ def _count(n: int) -> str:
     return WORDS[n] if n < len(WORDS) else str(n)
 
 
+def shown(deg: float) -> float:
+    """An angle as said: whole degrees, but to a tenth where it lies a quarter degree or more from a whole one
+    (``--roll 45.5``: 45.5, its fins 44.5 and 45.5 to the pin, not a "46°" roll of fins "at 44°, 45° and 46°"; a
+    mesh's measured 44.9° roll stays 45°)."""
+    tenth = round(deg, 1)
+    return float(round(tenth)) if abs(tenth - round(tenth)) < 0.25 else tenth
+
+
+def degrees(deg: float) -> str:
+    """``shown``, with its degree sign: "45°", "45.5°"."""
+    return f"{shown(deg) + 0.0:g}°"
+
+
 def fins_to_pin(sets, roll: float) -> str:
     """The fins of the sets at one station at the side view's ``roll`` (rad), said against the pin: "every fin at 45°
     to the pin", "one fin along the pin, two at 60° to it"."""
-    angles = Counter(round(math.degrees(math.acos(min(abs(math.cos(psi)), 1.0))))
+    angles = Counter(shown(math.degrees(math.acos(min(abs(math.cos(psi)), 1.0))))
                      for fins in sets for psi in fins.fin_angles(roll))
     said = []
     for deg, n in sorted(angles.items()):
-        where = "along" if deg == 0 else "square to" if deg == 90 else f"at {deg}° to"
+        where = "along" if deg == 0 else "square to" if deg == 90 else f"at {degrees(deg)} to"
         said.append((n, where))
     if len(said) == 1:
         n, where = said[0]
@@ -63,6 +76,6 @@ def pin_roll(rocket, roll: float, view: str | None = "on the cutout") -> str:
         said.setdefault(fins_to_pin(sets, roll), sets[0].name)
     fins = "" if not said else f": {next(iter(said))}" if len(said) == 1 else \
         ": " + "; ".join(f"{name}, {text}" for text, name in said.items())
-    deg = f"{math.degrees(roll):.0f}°"
+    deg = degrees(math.degrees(roll))
     look = f"look as {view} (a {deg} roll{fins})" if view else f"are at a {deg} roll{fins}"
     return f"turn it about its length so that, seen from the side with the pin upright, its fins {look}"
