@@ -29,6 +29,10 @@ CLEARANCE = 0.5e-3      # m
 # A fin's own root edge rising from the body no steeper than this (rise over run) is still its root: a mesh
 # decimated on a grid tilts it (rt_demo on a 1 mm grid: 0.8 %); a leading edge, even a fillet's, rises steeper.
 ROOT_TILT = 0.05
+# A fin plate whose mid-plane lies further than this (of its thickness) off the plane through the axis at its roll
+# angle is cut in its own plane: the plane through the axis crosses it only along a band (a 1 mm fin 0.4 mm off
+# read 41 mm of its 50 mm span), or grazes its face at half its thickness off (a sketch extruded to one side).
+OFF_PLANE = 0.1
 # A fin's planform against its own sections seen from the side (``disagreement``): a root edge shorter than the
 # stretch it stands on the body along by more than this of it (and 3 stations), or an area differing by more
 # than this of the larger, is no reading of that fin.
@@ -53,6 +57,7 @@ class Plate:
     cant: float           # rad: the plate's chord turned from the axis about its span line
     angle: float          # rad: the roll angle of its span line
     pivot: float          # x where its plane meets the axis (the span line it is canted about)
+    offset: float = 0.0   # an uncanted plate's mid-plane off the plane through the axis at ``angle`` (m, tangential)
 
 
 def fin_plate_measure(st: mesh_sections.Stations, radius: np.ndarray, piece: np.ndarray, p: Protrusion,
@@ -92,17 +97,20 @@ def fin_plate_measure(st: mesh_sections.Stations, radius: np.ndarray, piece: np.
     if not spread:
         return none
     rows = np.asarray(rows)
-    cant, angle, pivot = 0.0, p.angle, 0.5 * (p.x0 + p.x1)
+    cant, angle, pivot, offset = 0.0, p.angle, 0.5 * (p.x0 + p.x1), 0.0
     if len(rows) >= 6 and np.ptp(rows[:, 0]) > 0 and np.ptp(rows[:, 1]) > 0:
         design = np.column_stack([np.ones(len(rows)), rows[:, 0], rows[:, 1]])
         (off, slope, turn), *_ = np.linalg.lstsq(design, rows[:, 2], rcond=None)
-        if abs(turn) < 0.1:
+        turned = abs(turn) < 0.1
+        if turned:
             angle = (p.angle + math.atan(turn)) % (2 * math.pi)
         if abs(slope) > math.tan(math.radians(0.5)):    # less is faceting and fillets, not a cant
             cant = math.atan(slope)
             pivot = -off / slope
             cos_cant = math.cos(cant)
-    return Plate(float(np.median(spread)) * cos_cant, cant, angle, pivot)
+        else:     # a canted plate's offset is its pivot; an uncanted one's is its plane's own distance off the axis
+            offset = float(off) * (math.cos(math.atan(turn)) if turned else 1.0)   # normal to the turned plane
+    return Plate(float(np.median(spread)) * cos_cant, cant, angle, pivot, offset)
 
 
 def _uncanted(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.ndarray:
@@ -122,6 +130,18 @@ def _uncanted(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.nd
     out[:, :, 0] = x2 + xc
     out[:, :, 1] = radial * c - t2 * s_
     out[:, :, 2] = radial * s_ + t2 * c
+    return out.astype(np.float32)
+
+
+def _centred(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.ndarray:
+    """The triangles near a fin whose plane is parallel to the plane through the axis at its roll angle but off
+    it (a sketch on a plane through the axis extruded to one side of it: the offset half the thickness) moved
+    across by −offset, so the fin's own plane becomes that plane through the axis, where its outline is cut."""
+    tx = tris[:, :, 0]
+    near = np.flatnonzero((tx.max(axis=1) >= p.x0 - 3 * dx) & (tx.min(axis=1) <= p.x1 + 3 * dx))
+    out = tris[near].astype(np.float64)
+    out[:, :, 1] += plate.offset * math.sin(plate.angle)
+    out[:, :, 2] -= plate.offset * math.cos(plate.angle)
     return out.astype(np.float32)
 
 
@@ -380,6 +400,9 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
                     res = fin_planform(_uncanted(tris, aligned, plate, dx), aligned, r_b, dx, None, notes)
                     if res is not None:
                         res = (res[0], plate.pivot + (res[1] - plate.pivot) * math.cos(cant))
+                elif abs(plates[i].offset) > OFF_PLANE * plates[i].thickness:   # cut in its own plane
+                    aligned = dataclasses.replace(protrusions[i], angle=plates[i].angle)
+                    res = fin_planform(_centred(tris, aligned, plates[i], dx), aligned, r_b, dx, None, notes)
                 else:
                     res = fin_planform(tris, protrusions[i], r_b, dx, x_range, notes)
             except (GEOSException, ValueError, IndexError) as exc:   # degenerate linework
