@@ -29,10 +29,12 @@ CLEARANCE = 0.5e-3      # m
 # A fin's own root edge rising from the body no steeper than this (rise over run) is still its root: a mesh
 # decimated on a grid tilts it (rt_demo on a 1 mm grid: 0.8 %); a leading edge, even a fillet's, rises steeper.
 ROOT_TILT = 0.05
-# A fin plate whose mid-plane lies further than this (of its thickness) off the plane through the axis at its roll
+# A fin plate whose mid-plane lies between these (of its thickness) off the plane through the axis at its roll
 # angle is cut in its own plane: the plane through the axis crosses it only along a band (a 1 mm fin 0.4 mm off
 # read 41 mm of its 50 mm span), or grazes its face at half its thickness off (a sketch extruded to one side).
-OFF_PLANE = 0.1
+# Further off is no such sketch but a plate measured wrong (a decimated fin's collapsed faces: 10 t) or drawn off
+# the axis: cut as it is.
+OFF_PLANE = (0.1, 1.5)
 # A fin's planform against its own sections seen from the side (``disagreement``): a root edge shorter than the
 # stretch it stands on the body along by more than this of it (and 3 stations), or an area differing by more
 # than this of the larger, is no reading of that fin.
@@ -400,7 +402,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
                     res = fin_planform(_uncanted(tris, aligned, plate, dx), aligned, r_b, dx, None, notes)
                     if res is not None:
                         res = (res[0], plate.pivot + (res[1] - plate.pivot) * math.cos(cant))
-                elif abs(plates[i].offset) > OFF_PLANE * plates[i].thickness:   # cut in its own plane
+                elif (OFF_PLANE[0] * plates[i].thickness < abs(plates[i].offset)
+                      <= OFF_PLANE[1] * plates[i].thickness):   # cut in its own plane
                     aligned = dataclasses.replace(protrusions[i], angle=plates[i].angle)
                     res = fin_planform(_centred(tris, aligned, plates[i], dx), aligned, r_b, dx, None, notes)
                 else:
