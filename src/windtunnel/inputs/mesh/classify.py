@@ -595,6 +595,8 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
         return Kind("whole" if nose else "part", "thick fins", (thick,))
     if rec.unread:     # a planform the mesh's own sections contradict: its lift and CP are not known
         return Kind("whole" if nose else "part", "unreadable fins", rec.unread)
+    if rec.holed:      # an open frame's lift is not a plate's: not known
+        return Kind("whole" if nose else "part", "open fins", rec.holed)
     if nose and rec.staggered:    # a fin set's fins at different stations: no one set stands for them
         return Kind("whole", "staggered fins", rec.staggered)
     if nose and (stack := stacked(rec.fins, rec.length)):   # the upper stage alone is a rocket the mesh does not give

@@ -35,6 +35,10 @@ ROOT_TILT = 0.05
 # Further off is no such sketch but a plate measured wrong (a decimated fin's collapsed faces: 10 t) or drawn off
 # the axis: cut as it is.
 OFF_PLANE = (0.1, 1.5)
+# Openings through a fin plate (of its outline's area): above the first, said, the outline read as a solid plate
+# (a pin or bolt hole); above the second, no reading: an open frame lifts less than the plate, by an amount
+# Barrowman's method does not give. A judgement call.
+OPENINGS = (0.005, 0.05)
 # A fin's planform against its own sections seen from the side (``disagreement``): a root edge shorter than the
 # stretch it stands on the body along by more than this of it (and 3 stations), or an area differing by more
 # than this of the larger, is no reading of that fin.
@@ -147,9 +151,40 @@ def _centred(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.nda
     return out.astype(np.float32)
 
 
+def _open_area(tris: np.ndarray, fin, angle: float, reach: float) -> float:
+    """The area of the holes in the cut outline ``fin`` (x, ρ in the plane through the axis at ``angle``) that
+    go through the plate: the line normal to the plane through a point of the hole meets none of ``tris``
+    within ``reach`` (Möller & Trumbore 1997). A hole no line passes (a hollow fin's cavity) is no opening."""
+    from shapely.geometry import Polygon
+
+    n = np.array([0.0, -math.sin(angle), math.cos(angle)])
+    v0 = tris[:, 0].astype(np.float64)
+    e1, e2 = tris[:, 1] - v0, tris[:, 2] - v0
+    h = np.cross(n, e2)
+    det = np.einsum("ij,ij->i", e1, h)
+    total = 0.0
+    for ring in fin.interiors:
+        hole = Polygon(ring)
+        q = hole.representative_point()
+        origin = np.array([q.x, q.y * math.cos(angle), q.y * math.sin(angle)]) - reach * n
+        ok = np.abs(det) > 1e-30
+        inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+        s_ = origin - v0
+        u = np.einsum("ij,ij->i", s_, h) * inv
+        qv = np.cross(s_, e1)
+        v = (qv @ n) * inv
+        t = np.einsum("ij,ij->i", e2, qv) * inv
+        if not np.any(ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t >= 0) & (t <= 2 * reach)):
+            total += hole.area
+    return total
+
+
 def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
-                 x_range: tuple[np.ndarray, np.ndarray] | None = None, notes: list[str] | None = None):
+                 x_range: tuple[np.ndarray, np.ndarray] | None = None, notes: list[str] | None = None,
+                 opened: list[float] | None = None):
     """The fin's planform from the mesh cut by the plane through the axis and the fin: ((x, y) points, x_le).
+    ``opened`` gets the fraction of the outline's area open through the plate (lightening holes), which the
+    outline (its exterior) leaves out.
 
     The cut is clipped just above the body surface (ρ > r_b + δ, δ = ROOT_CLIP · r_b, beyond the facets of the
     body's polygon) and the clipped edge is lowered onto the root (y = 0); a fin whose own root edge stands
@@ -192,6 +227,9 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
         if notes is not None and lost > 0.02 * fin.area:
             notes.append(f"a fin's outline above the body is in {len(pieces)} pieces; the largest is used "
                          f"({lost / (lost + fin.area):.0%} of its area left out)")
+    if opened is not None and fin.interiors:
+        own = tris if near is None else tris[near]
+        opened.append(_open_area(own, fin, p.angle + 1e-5, p.height) / shapely.Polygon(fin.exterior).area)
     off = float(fin.bounds[1]) - root_radius                # the fin's own root edge above the body, if clear of it
     if delta * (1 + 1e-6) < off <= CLEARANCE + delta:
         root_radius = float(fin.bounds[1])
@@ -377,7 +415,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
     tx = tris[:, :, 0]
     x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]),
                np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
-    out, member_sets, misassembled, unread = [], [], [], []
+    out, member_sets, misassembled, unread, holed = [], [], [], [], []
     for g_index, group in enumerate(reversed(groups)):
         members = sorted(group, key=lambda i: protrusions[i].angle)
         lead = protrusions[members[0]]
@@ -391,7 +429,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
         if root_r.max() - root_r.min() > 0.02 * r_b:
             warnings.append(f"the body radius varies by {(root_r.max() - root_r.min()) / r_b:.0%} along the fin root: "
                             "the fins' planform is measured from the median radius there")
-        planforms, notes = [], []
+        planforms, notes, opened = [], [], []
         plates = {i: fin_plate_measure(st, radius, piece, protrusions[i], i) for i in members}
         cant = float(np.median([plates[i].cant for i in members]))
         for i in members:
@@ -399,15 +437,16 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
                 if cant:   # cut in the fin's own plane, not across it
                     plate = plates[i]
                     aligned = dataclasses.replace(protrusions[i], angle=plate.angle)
-                    res = fin_planform(_uncanted(tris, aligned, plate, dx), aligned, r_b, dx, None, notes)
+                    res = fin_planform(_uncanted(tris, aligned, plate, dx), aligned, r_b, dx, None, notes, opened)
                     if res is not None:
                         res = (res[0], plate.pivot + (res[1] - plate.pivot) * math.cos(cant))
                 elif (OFF_PLANE[0] * plates[i].thickness < abs(plates[i].offset)
                       <= OFF_PLANE[1] * plates[i].thickness):   # cut in its own plane
                     aligned = dataclasses.replace(protrusions[i], angle=plates[i].angle)
-                    res = fin_planform(_centred(tris, aligned, plates[i], dx), aligned, r_b, dx, None, notes)
+                    res = fin_planform(_centred(tris, aligned, plates[i], dx), aligned, r_b, dx, None, notes,
+                                       opened)
                 else:
-                    res = fin_planform(tris, protrusions[i], r_b, dx, x_range, notes)
+                    res = fin_planform(tris, protrusions[i], r_b, dx, x_range, notes, opened)
             except (GEOSException, ValueError, IndexError) as exc:   # degenerate linework
                 notes.append(f"a fin's outline could not be cut from the mesh ({type(exc).__name__}): that fin "
                              "is left out of the set's planform")
@@ -426,6 +465,17 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
             if res is not None:
                 planforms.append((i, res))
         warnings += sorted(set(notes))
+        if opened and max(opened) > OPENINGS[0]:
+            holes = sum(f > OPENINGS[0] for f in opened)
+            which = f"the {holes} fins have" if holes == len(members) else f"{holes} of the {len(members)} fins have"
+            said = (f"{which} openings through them (up to {max(opened):.0%} of the outline: lightening holes, a "
+                    "skeleton fin?)")
+            if max(opened) > OPENINGS[1]:
+                holed.append(f"{said}: Barrowman's fin lift (1967) is a solid plate's, and how much less an open "
+                             "one lifts is not modelled, so their lift and CP are unknown; to read them as solid "
+                             "plates (their outline), give the fins in a design file")
+            else:
+                warnings.append(f"{said}: read as solid plates, their outline")
         # Outlines their own sections contradict (a coarse mesh's cut gone wrong) stand for no fin, nor at a station.
         wrong = [disagreement(pts, cant, side_view(st, piece, i), r_b, dx) for i, (pts, _) in planforms]
         fair = [k for k in range(len(planforms)) if wrong[k] is None] or list(range(len(planforms)))
@@ -515,7 +565,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
             out.append(fin_set)
             member_sets.append(tuple(members[j] for j in own))
     # the main (aft-most) set first, as a design lists it
-    return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)
+    return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread), tuple(holed)
 
 
 def _sizes(areas: np.ndarray, fair: list[int], ref: int) -> list[tuple[list[int], int]]:

@@ -47,6 +47,7 @@ class Recognition:
     fin_members: tuple[tuple[int, ...], ...] = ()   # per fin set, the protrusions that are its fins
     staggered: tuple[str, ...] = ()        # fin sets whose fins stand at different stations (fins.staggered)
     unread: tuple[str, ...] = ()           # fin sets whose planform disagrees with the sections (fins.disagreement)
+    holed: tuple[str, ...] = ()            # fin sets with openings through their plates (fins.OPENINGS)
 
 
 def station_grid(x_min: float, x_max: float, count: int = STATIONS) -> np.ndarray:
@@ -124,13 +125,13 @@ def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATI
     if gap.any():
         pr[gap] = np.interp(px[gap], px[~gap], pr[~gap])
     body = profile_segments(px - x_min, pr, warnings)
-    fins, members, staggered, unread = fin_sets(tris, st, radius, prot, piece, warnings, length - x_min)
+    fins, members, staggered, unread, holed = fin_sets(tris, st, radius, prot, piece, warnings, length - x_min)
     lugs = other_parts(prot, {i for m in members for i in m}, float(radius.max()), warnings, fins, unit)
     _report_pointed_tail(body, fins, warnings)
     _report_tail_tube(body, fins, warnings)
     return Recognition(stations=st, radius=radius, envelope=env, length=length - x_min, body=body, fins=fins,
                        lugs=lugs, protrusions=prot, piece=piece, warnings=warnings, front_face=front_face,
-                       fin_members=members, staggered=staggered, unread=unread)
+                       fin_members=members, staggered=staggered, unread=unread, holed=holed)
 
 
 def _report_pointed_tail(body: tuple[BodySegment, ...], fins: tuple[FinSet, ...], warnings: list[str]) -> None:
