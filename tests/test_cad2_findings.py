@@ -119,3 +119,13 @@ def test_a_hollow_fin_is_no_open_one(tmp_path):
     mesh = windtunnel.load(write_stl(tmp_path / "hollow.stl", np.concatenate(shells)), units="mm", mass="30 g")
     assert mesh.mesh.info["part"] == "rocket", mesh.incomplete
     assert not any("openings" in w for w in mesh.warnings)
+
+
+def test_fins_drawn_on_a_plane_off_the_axis_are_not_called_single_surfaces(tmp_path):
+    """The Alpha's 2 mm fins each on a plane 4 mm off the axis (2 thicknesses: no one-sided extrusion) cut to
+    nothing, and the reason said "fins drawn as single surfaces, with no thickness? … give the fins their thickness"
+    of plates 2 mm thick. It now names a plane that misses the axis; single-surface fins keep their words."""
+    design = alpha()
+    mesh = windtunnel.load(write_stl(tmp_path / "off.stl", _one_sided(design, 2.0)), units="mm", mass="30 g")
+    assert mesh.mesh.info["part"] == "unmeasured fins", mesh.incomplete
+    assert "plane misses the rocket's axis" in mesh.incomplete[0] and "no thickness" not in mesh.incomplete[0]

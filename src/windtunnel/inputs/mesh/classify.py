@@ -54,6 +54,8 @@ PULLED_OFF = 0.5      # body diameters: at most this much air along the axis bet
                       # shoulder still bridging the joint (a shoulder is about a diameter long); more is a waist:
                       # jorvik's 110 mm tail tube runs 128 mm (0.9 diameters) from the body's step to a ring
 RELIEF = 0.002        # m: at most this much air outside a joint seated inside the outline (a recessed rim) is a relief
+# A fin-sized plate this wide (of the body radius) or more is no single surface (those read ~0: facet noise).
+SURFACE_WIDTH = 0.01
 JOINT_SIZE = 0.025    # m across: a seated joint's allowances (its faces touching within CLEARANCE, a RELIEF outside)
                       # hold up to a body this wide and grow in proportion beyond it, as a rocket drawn or printed
                       # larger (scaled in CAD) does: EP-R1's seated nose base has 1.69 mm of air outside on its 25 mm
@@ -111,11 +113,13 @@ def _floating_fins(rec: Recognition) -> list[float]:
     return out
 
 
-def _unmeasured_fins(rec: Recognition) -> int:
-    """Fin-sized plates that are in no fin set: their outline could not be cut from the mesh."""
+def _unmeasured_fins(rec: Recognition) -> tuple[int, float]:
+    """Fin-sized plates that are in no fin set (their outline could not be cut from the mesh), and their median
+    tangential width (m; about 0 for a single surface)."""
     members = {i for m in rec.fin_members for i in m}
     r_max = float(rec.radius.max())
-    return sum(1 for i, p in enumerate(rec.protrusions) if i not in members and is_fin(p, r_max))
+    left = [p.width for i, p in enumerate(rec.protrusions) if i not in members and is_fin(p, r_max)]
+    return len(left), float(np.median(left)) if left else 0.0
 
 
 def _thick_fins(rec: Recognition) -> str | None:
@@ -584,12 +588,18 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
         return Kind("whole" if nose else "part", "print aid", (aid,))
     body = rec.body
     r_max = max(max(s.r_fore, s.r_aft) for s in body)
-    unmeasured = _unmeasured_fins(rec)
+    unmeasured, width = _unmeasured_fins(rec)
     if unmeasured:     # a fin left out of the CP moves it, either way: no verdict on the rest
+        # A plate of some thickness that still cut to nothing is one whose plane misses the axis (a sketch on a
+        # plane off it), not a single surface.
+        solid = width > SURFACE_WIDTH * float(rec.radius.max())
+        why, fix = (("plates with a thickness, whose plane misses the rocket's axis or is bent: fins sketched on a "
+                     "plane off the axis?", "draw each fin flat, on a plane through the axis,")
+                    if solid else ("fins drawn as single surfaces, with no thickness?",
+                                   "give the fins their thickness in CAD"))
         return Kind("whole" if nose else "part", "unmeasured fins", (
             f"{unmeasured} fin-sized plate(s) stand out from the body, but no fin outline could be cut from them "
-            "(fins drawn as single surfaces, with no thickness?), so their lift and CP are unknown; give the "
-            "fins their thickness in CAD and export again",))
+            f"({why}), so their lift and CP are unknown; {fix} and export again",))
     thick = _thick_fins(rec)
     if thick:
         return Kind("whole" if nose else "part", "thick fins", (thick,))
