@@ -29,6 +29,16 @@ CLEARANCE = 0.5e-3      # m
 # A fin's own root edge rising from the body no steeper than this (rise over run) is still its root: a mesh
 # decimated on a grid tilts it (rt_demo on a 1 mm grid: 0.8 %); a leading edge, even a fillet's, rises steeper.
 ROOT_TILT = 0.05
+# A fin plate whose mid-plane lies between these (of its thickness) off the plane through the axis at its roll
+# angle is cut in its own plane: the plane through the axis crosses it only along a band (a 1 mm fin 0.4 mm off
+# read 41 mm of its 50 mm span), or grazes its face at half its thickness off (a sketch extruded to one side).
+# Further off is no such sketch but a plate measured wrong (a decimated fin's collapsed faces: 10 t) or drawn off
+# the axis: cut as it is.
+OFF_PLANE = (0.1, 1.5)
+# Openings through a fin plate (of its outline's area): above the first, said, the outline read as a solid plate
+# (a pin or bolt hole); above the second, no reading: an open frame lifts less than the plate, by an amount
+# Barrowman's method does not give. A judgement call.
+OPENINGS = (0.005, 0.05)
 # A fin's planform against its own sections seen from the side (``disagreement``): a root edge shorter than the
 # stretch it stands on the body along by more than this of it (and 3 stations), or an area differing by more
 # than this of the larger, is no reading of that fin.
@@ -53,6 +63,7 @@ class Plate:
     cant: float           # rad: the plate's chord turned from the axis about its span line
     angle: float          # rad: the roll angle of its span line
     pivot: float          # x where its plane meets the axis (the span line it is canted about)
+    offset: float = 0.0   # an uncanted plate's mid-plane off the plane through the axis at ``angle`` (m, tangential)
 
 
 def fin_plate_measure(st: mesh_sections.Stations, radius: np.ndarray, piece: np.ndarray, p: Protrusion,
@@ -92,17 +103,20 @@ def fin_plate_measure(st: mesh_sections.Stations, radius: np.ndarray, piece: np.
     if not spread:
         return none
     rows = np.asarray(rows)
-    cant, angle, pivot = 0.0, p.angle, 0.5 * (p.x0 + p.x1)
+    cant, angle, pivot, offset = 0.0, p.angle, 0.5 * (p.x0 + p.x1), 0.0
     if len(rows) >= 6 and np.ptp(rows[:, 0]) > 0 and np.ptp(rows[:, 1]) > 0:
         design = np.column_stack([np.ones(len(rows)), rows[:, 0], rows[:, 1]])
         (off, slope, turn), *_ = np.linalg.lstsq(design, rows[:, 2], rcond=None)
-        if abs(turn) < 0.1:
+        turned = abs(turn) < 0.1
+        if turned:
             angle = (p.angle + math.atan(turn)) % (2 * math.pi)
         if abs(slope) > math.tan(math.radians(0.5)):    # less is faceting and fillets, not a cant
             cant = math.atan(slope)
             pivot = -off / slope
             cos_cant = math.cos(cant)
-    return Plate(float(np.median(spread)) * cos_cant, cant, angle, pivot)
+        else:     # a canted plate's offset is its pivot; an uncanted one's is its plane's own distance off the axis
+            offset = float(off) * (math.cos(math.atan(turn)) if turned else 1.0)   # normal to the turned plane
+    return Plate(float(np.median(spread)) * cos_cant, cant, angle, pivot, offset)
 
 
 def _uncanted(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.ndarray:
@@ -125,9 +139,52 @@ def _uncanted(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.nd
     return out.astype(np.float32)
 
 
+def _centred(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.ndarray:
+    """The triangles near a fin whose plane is parallel to the plane through the axis at its roll angle but off
+    it (a sketch on a plane through the axis extruded to one side of it: the offset half the thickness) moved
+    across by −offset, so the fin's own plane becomes that plane through the axis, where its outline is cut."""
+    tx = tris[:, :, 0]
+    near = np.flatnonzero((tx.max(axis=1) >= p.x0 - 3 * dx) & (tx.min(axis=1) <= p.x1 + 3 * dx))
+    out = tris[near].astype(np.float64)
+    out[:, :, 1] += plate.offset * math.sin(plate.angle)
+    out[:, :, 2] -= plate.offset * math.cos(plate.angle)
+    return out.astype(np.float32)
+
+
+def _open_area(tris: np.ndarray, fin, angle: float, reach: float) -> float:
+    """The area of the holes in the cut outline ``fin`` (x, ρ in the plane through the axis at ``angle``) that
+    go through the plate: the line normal to the plane through a point of the hole meets none of ``tris``
+    within ``reach`` (Möller & Trumbore 1997). A hole no line passes (a hollow fin's cavity) is no opening."""
+    from shapely.geometry import Polygon
+
+    n = np.array([0.0, -math.sin(angle), math.cos(angle)])
+    v0 = tris[:, 0].astype(np.float64)
+    e1, e2 = tris[:, 1] - v0, tris[:, 2] - v0
+    h = np.cross(n, e2)
+    det = np.einsum("ij,ij->i", e1, h)
+    total = 0.0
+    for ring in fin.interiors:
+        hole = Polygon(ring)
+        q = hole.representative_point()
+        origin = np.array([q.x, q.y * math.cos(angle), q.y * math.sin(angle)]) - reach * n
+        ok = np.abs(det) > 1e-30
+        inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+        s_ = origin - v0
+        u = np.einsum("ij,ij->i", s_, h) * inv
+        qv = np.cross(s_, e1)
+        v = (qv @ n) * inv
+        t = np.einsum("ij,ij->i", e2, qv) * inv
+        if not np.any(ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t >= 0) & (t <= 2 * reach)):
+            total += hole.area
+    return total
+
+
 def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
-                 x_range: tuple[np.ndarray, np.ndarray] | None = None, notes: list[str] | None = None):
+                 x_range: tuple[np.ndarray, np.ndarray] | None = None, notes: list[str] | None = None,
+                 opened: list[float] | None = None):
     """The fin's planform from the mesh cut by the plane through the axis and the fin: ((x, y) points, x_le).
+    ``opened`` gets the fraction of the outline's area open through the plate (lightening holes), which the
+    outline (its exterior) leaves out.
 
     The cut is clipped just above the body surface (ρ > r_b + δ, δ = ROOT_CLIP · r_b, beyond the facets of the
     body's polygon) and the clipped edge is lowered onto the root (y = 0); a fin whose own root edge stands
@@ -170,6 +227,9 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
         if notes is not None and lost > 0.02 * fin.area:
             notes.append(f"a fin's outline above the body is in {len(pieces)} pieces; the largest is used "
                          f"({lost / (lost + fin.area):.0%} of its area left out)")
+    if opened is not None and fin.interiors:
+        own = tris if near is None else tris[near]
+        opened.append(_open_area(own, fin, p.angle + 1e-5, p.height) / shapely.Polygon(fin.exterior).area)
     off = float(fin.bounds[1]) - root_radius                # the fin's own root edge above the body, if clear of it
     if delta * (1 + 1e-6) < off <= CLEARANCE + delta:
         root_radius = float(fin.bounds[1])
@@ -355,7 +415,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
     tx = tris[:, :, 0]
     x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]),
                np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
-    out, member_sets, misassembled, unread = [], [], [], []
+    out, member_sets, misassembled, unread, holed = [], [], [], [], []
     for g_index, group in enumerate(reversed(groups)):
         members = sorted(group, key=lambda i: protrusions[i].angle)
         lead = protrusions[members[0]]
@@ -369,7 +429,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
         if root_r.max() - root_r.min() > 0.02 * r_b:
             warnings.append(f"the body radius varies by {(root_r.max() - root_r.min()) / r_b:.0%} along the fin root: "
                             "the fins' planform is measured from the median radius there")
-        planforms, notes = [], []
+        planforms, notes, opened = [], [], []
         plates = {i: fin_plate_measure(st, radius, piece, protrusions[i], i) for i in members}
         cant = float(np.median([plates[i].cant for i in members]))
         for i in members:
@@ -377,11 +437,16 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
                 if cant:   # cut in the fin's own plane, not across it
                     plate = plates[i]
                     aligned = dataclasses.replace(protrusions[i], angle=plate.angle)
-                    res = fin_planform(_uncanted(tris, aligned, plate, dx), aligned, r_b, dx, None, notes)
+                    res = fin_planform(_uncanted(tris, aligned, plate, dx), aligned, r_b, dx, None, notes, opened)
                     if res is not None:
                         res = (res[0], plate.pivot + (res[1] - plate.pivot) * math.cos(cant))
+                elif (OFF_PLANE[0] * plates[i].thickness < abs(plates[i].offset)
+                      <= OFF_PLANE[1] * plates[i].thickness):   # cut in its own plane
+                    aligned = dataclasses.replace(protrusions[i], angle=plates[i].angle)
+                    res = fin_planform(_centred(tris, aligned, plates[i], dx), aligned, r_b, dx, None, notes,
+                                       opened)
                 else:
-                    res = fin_planform(tris, protrusions[i], r_b, dx, x_range, notes)
+                    res = fin_planform(tris, protrusions[i], r_b, dx, x_range, notes, opened)
             except (GEOSException, ValueError, IndexError) as exc:   # degenerate linework
                 notes.append(f"a fin's outline could not be cut from the mesh ({type(exc).__name__}): that fin "
                              "is left out of the set's planform")
@@ -400,6 +465,17 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
             if res is not None:
                 planforms.append((i, res))
         warnings += sorted(set(notes))
+        if opened and max(opened) > OPENINGS[0]:
+            holes = sum(f > OPENINGS[0] for f in opened)
+            which = f"the {holes} fins have" if holes == len(members) else f"{holes} of the {len(members)} fins have"
+            said = (f"{which} openings through them (up to {max(opened):.0%} of the outline: lightening holes, a "
+                    "skeleton fin?)")
+            if max(opened) > OPENINGS[1]:
+                holed.append(f"{said}: Barrowman's fin lift (1967) is a solid plate's, and how much less an open "
+                             "one lifts is not modelled, so their lift and CP are unknown; to read them as solid "
+                             "plates (their outline), give the fins in a design file")
+            else:
+                warnings.append(f"{said}: read as solid plates, their outline")
         # Outlines their own sections contradict (a coarse mesh's cut gone wrong) stand for no fin, nor at a station.
         wrong = [disagreement(pts, cant, side_view(st, piece, i), r_b, dx) for i, (pts, _) in planforms]
         fair = [k for k in range(len(planforms)) if wrong[k] is None] or list(range(len(planforms)))
@@ -489,7 +565,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
             out.append(fin_set)
             member_sets.append(tuple(members[j] for j in own))
     # the main (aft-most) set first, as a design lists it
-    return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)
+    return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread), tuple(holed)
 
 
 def _sizes(areas: np.ndarray, fair: list[int], ref: int) -> list[tuple[list[int], int]]:
