@@ -90,4 +90,7 @@ def test_a_staged_fly_names_each_motor_with_its_maker(run_cli):
     code, out, err = run_cli("fly", EXAMPLE, "--motor", f"2={database}:C6-0")
     assert code == 0, err
     assert "Two-stage 24 mm: motor Quest C6-0 ignites at 0.00 s" in out, out
-    assert "(stage 1 of 2: sustainer): motor Estes C6, ignites at" in out, out
+    # each with its delay: the booster's C6-0 and the sustainer's C6-7 both read "Estes C6"
+    assert "(stage 1 of 2: sustainer): motor Estes C6-7, ignites at" in out, out
+    code, out, err = run_cli("fly", EXAMPLE)
+    assert "Two-stage 24 mm: motor Estes C6-0 ignites at 0.00 s" in out, out

@@ -277,10 +277,15 @@ def _lit_words(lit) -> str:
 
 
 def _maker_and(rocket, designation: str) -> str:
-    """A phase's motor as single-stage fly names it, its maker first ("Quest C6-0"); the designation alone where
-    its Rocket or maker is not known."""
-    motor = rocket.motor.motor if rocket is not None and rocket.motor is not None else None
-    return f"{motor.manufacturer} {designation}" if motor is not None and motor.manufacturer else designation
+    """A phase's motor as sold and flown, its maker first ("Quest C6-0", "Estes C6-7": the delay chosen, or a
+    booster's C6-0 and a sustainer's C6-7 both read "Estes C6"); the designation alone where its Rocket or maker is
+    not known. An adjustable delay drilled shorter is said in the sustainer's own line."""
+    mount = rocket.motor if rocket is not None else None
+    if mount is None:
+        return designation
+    name = mount.sold_name if mount.motor.designation == designation and mount.motor.adjustable is None \
+        else designation
+    return f"{mount.motor.manufacturer} {name}" if mount.motor.manufacturer else name
 
 
 # What single-stage fly gives that a staged flight does not (README "What it reports")
