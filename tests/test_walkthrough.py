@@ -44,7 +44,7 @@ def test_an_orks_motors_given_per_stage_fly_and_analyse(run_cli):
     assert "staged H148R → I357T" in out
     code, out, err = run_cli("fly", TWO_STAGE, *specs)
     assert code == 0, err
-    assert re.search(r"motor \w+ H148R ignites at 0\.00 s", out) and re.search(r"motor \w+ I357T, ignites at", out), out
+    assert re.search(r"motor \w+ H148R ignites at 0\.00 s", out) and re.search(r"motor \w+ I357T-14, ignites at", out), out
     # stages 1…1 chosen by the user: a motor for stage 2 is still refused
     _one_line_refusal(run_cli("analyze", TWO_STAGE, "--stage", "1", "--motor", "2=I357T-14"), "stage 2")
 
