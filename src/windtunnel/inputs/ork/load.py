@@ -101,8 +101,9 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     plausible; ``angle`` likewise its rod's tilt from the vertical (degrees, <launchrodangle>). ``rods``,
     ``site_altitudes`` and ``angles``: (simulation's name, value) of each that saves a plausible one, in
     the file's order, so that saved ones that differ (a "long rod" copy of a run) can be named each. ``wind``:
-    (m/s, turbulence intensity) of the average wind they all flew in (<windaverage>, <windturbulence>; OpenRocket's
-    average wind is the same at every height), None where none is saved or they differ."""
+    (m/s, turbulence intensity) of the wind they all flew in (<windaverage>, <windturbulence>; OpenRocket's
+    average wind is the same at every height; a multi-level one's at 10 m, stored_wind.py), None where none is
+    saved or they differ."""
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
@@ -114,8 +115,7 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     sites = _saved(chosen, "launchaltitude", "site_altitude")
     angles = _saved(chosen, "launchrodangle", "rail_angle")   # (degrees from the vertical, as OpenRocket writes it)
     from .stored_flight import not_numbers
-    winds = {(speed, (_saved([sim], "windturbulence", "turbulence") or [("", 0.0)])[0][1])
-             for sim in chosen for _, speed in _saved([sim], "windaverage", "wind_speed")}
+    winds = {wind for wind in map(_flown_wind, chosen) if wind is not None}
     return {"rod": _agreed(rods), "site_altitude": _agreed(sites), "angle": _agreed(angles), "angles": angles,
             "wind": winds.pop() if len(winds) == 1 else None,
             "site_pressure": _agreed(_saved(chosen, "atmosphere/basepressure", "site_pressure")),
@@ -137,6 +137,21 @@ def _saved(sims, tag: str, plausible: str) -> list[tuple[str, float]]:
         if math.isfinite(value) and low <= value <= high:
             out.append(((sim.findtext("name") or "").strip(), round(value, 4)))
     return out
+
+
+def _flown_wind(sim) -> tuple[float, float] | None:
+    """(m/s, turbulence intensity) of the wind ``sim`` flew (stored_wind.flown: a multi-level wind's at 10 m),
+    None where its speed is not a plausible one; an implausible turbulence is none."""
+    from .stored_wind import flown
+    site = _saved([sim], "launchaltitude", "site_altitude")
+    speed, turbulence, _ = flown(sim.find("conditions"), site[0][1] if site else 0.0)
+
+    def plausible(value, name):
+        low, high = limits.RANGES[name].bounds
+        return value is not None and low <= value <= high
+    if not plausible(speed, "wind_speed"):
+        return None
+    return round(speed, 4), (round(turbulence, 4) if plausible(turbulence, "turbulence") else 0.0)
 
 
 def _agreed(saved: list[tuple[str, float]]) -> float | None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 
 from ...errors import InputError, NotCovered
+from . import stored_wind
 
 # OpenRocket ends a flight's launch-rod guidance when the rocket has moved the rod's full length
 # (BasicEventSimulationEngine, "Check for launch guide clearance": relativePosition.length() >
@@ -78,11 +79,14 @@ def stored_launch(sim):
     into_wind = (c.findtext("launchintowind") or "true").strip().lower() == "true"
     site = _number(c, "launchaltitude") or 0.0
     model = (c.findtext("windmodeltype") or "average").strip().lower()
-    speed, turbulence = _number(c, "windaverage") or 0.0, _number(c, "windturbulence") or 0.0
-    if model != "average":
-        differs.append(f"its {model} wind (winds aloft) is not flown: its average {speed:.3g} m/s at every height")
+    speed, turbulence, direction = (v or 0.0 for v in stored_wind.flown(c, site))
+    if stored_wind.is_multilevel(c):
+        differs.append(f"its multi-level wind (winds aloft) is not flown: its {speed:.3g} m/s at "
+                       f"{stored_wind.WIND_HEIGHT:g} m, at every height")
+    elif model not in stored_wind.AVERAGE_MODELS:
+        differs.append(f"its {model} wind is not flown: its average {speed:.3g} m/s at every height")
     # (read as the bearing it blows from; from a vertical rod the apogee and speeds compared do not depend on it)
-    bearing = math.degrees(_number(c, "winddirection") or 0.0) % 360.0
+    bearing = math.degrees(direction) % 360.0
     wind = Wind(speed=max(speed, 0.0), from_bearing=bearing, profile="uniform", turbulence=max(turbulence, 0.0))
     temperature = None
     air = c.find("atmosphere")
