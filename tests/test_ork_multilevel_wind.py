@@ -69,3 +69,18 @@ def test_analyze_warns_in_the_saved_multilevel_wind(run_cli, tmp_path):
     check = next(c for c in doc["checks"] if c["name"] == "saved_wind")
     assert doc["ready"] == "go" and check["status"] == "warn"
     assert "(9.75 m/s, turbulence 10 %)" in check["message"] and '--wind "9.75 m/s"' in check["message"]
+
+
+def test_saved_runs_in_different_winds_give_the_strongest(tmp_path):
+    """The simple rocket's default configuration saved twice, in 2 m/s and (a copy) in 9.5 m/s: the winds
+    differing, none was read and analyze said nothing of the 9.5 m/s run (margin 0.70 cal there, no-go)."""
+    with zipfile.ZipFile(SIMPLE) as z:
+        text = z.read("rocket.ork").decode("utf-8")
+    run = next(s for s in re.findall(r"<simulation status=.*?</simulation>", text, re.S)
+               if "<name>Simulation 4</name>" in s)
+    windy = run.replace("<name>Simulation 4</name>", "<name>Windy day</name>").replace(
+        "<windaverage>2.0</windaverage>", "<windaverage>9.5</windaverage>")
+    path = tmp_path / "two_winds.ork"
+    path.write_text(text.replace(run, run + windy), encoding="utf-8")
+    assert stored_launch(path)["wind"] == pytest.approx((9.5, 0.1))
+    assert stored_launch(path, "1")["wind"] == pytest.approx((2.0, 0.1))   # configuration 1: one run, as before

@@ -10,8 +10,9 @@ from pathlib import Path
 
 
 def saved_wind(design, config, flies: bool, wind_text) -> tuple[float, float] | None:
-    """(m/s, turbulence intensity) of the average wind OpenRocket's saved simulations of ``config`` all flew in
-    (ork.load.stored_launch), for an .ork that flies whole and no --wind given; None otherwise or in calm air."""
+    """(m/s, turbulence intensity) of the wind OpenRocket's saved simulations of ``config`` flew in, the strongest
+    where they differ (ork.load.stored_launch), for an .ork that flies whole and no --wind given; None otherwise or
+    in calm air."""
     if not flies or wind_text is not None or design is None or Path(design).suffix.lower() != ".ork":
         return None
     from .inputs.ork.load import stored_launch

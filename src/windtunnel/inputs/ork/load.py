@@ -102,8 +102,8 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     ``site_altitudes`` and ``angles``: (simulation's name, value) of each that saves a plausible one, in
     the file's order, so that saved ones that differ (a "long rod" copy of a run) can be named each. ``wind``:
     (m/s, turbulence intensity) of the wind they all flew in (<windaverage>, <windturbulence>; OpenRocket's
-    average wind is the same at every height; a multi-level one's at 10 m, stored_wind.py), None where none is
-    saved or they differ."""
+    average wind is the same at every height; a multi-level one's at 10 m, stored_wind.py), the strongest where
+    they differ, None where none is saved."""
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
@@ -117,7 +117,8 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     from .stored_flight import not_numbers
     winds = {wind for wind in map(_flown_wind, chosen) if wind is not None}
     return {"rod": _agreed(rods), "site_altitude": _agreed(sites), "angle": _agreed(angles), "angles": angles,
-            "wind": winds.pop() if len(winds) == 1 else None,
+            # (saved runs in different winds: the strongest, the one a no-go in any of them is found in)
+            "wind": max(winds, default=None),
             "site_pressure": _agreed(_saved(chosen, "atmosphere/basepressure", "site_pressure")),
             "rods": rods, "site_altitudes": sites,
             # (simulation's name, the tags of its rod and site written but not as numbers: a stored NaN)
