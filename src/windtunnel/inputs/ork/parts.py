@@ -13,7 +13,7 @@ import numpy as np
 
 from ...model import LaunchLug, MassItem, Structure, TubeFinSet
 from .motor import motor_mount
-from .read import Frame, finish, is_auto, name_of
+from .read import Frame, finish, is_auto, kids, name_of
 
 # OpenRocket's cluster layouts (ClusterConfiguration.CONFIGURATIONS, OpenRocket 24.12): each tube centre (x, y) in
 # cluster separations (the closest tubes 1 apart; InnerTube.getClusterSeparation: the tube's outer diameter × its
@@ -86,8 +86,37 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
         before = len(m.out.motors)
         motor_mount(m, mm, name, x0 + length, count, stage_index, bore=2.0 * ri, fore=x0)
         _off_axis(m, el, name, m.out.motors[before:], axis)
+        _into_block(m, el, name, m.out.motors[before:], Frame(x0, length, ri, name=name))
     m.children(el, Frame(x0, length, ri, name=name, tube_radius=ro, axis=axis), stage_index)
     return own, x0
+
+
+BLOCK_FIT = 5e-4   # m: motor files give lengths in whole mm (plausibility.MOUNT_LENGTH_FIT's reason)
+
+
+def _into_block(m, el, name: str, mounted, frame: Frame) -> None:
+    """A motor whose forward end runs into an engine block in its own mount tube (a slipped <overhang>: -5 mm where
+    +2 mm seats a C6 against its block): no motor sits there, it stops against the block's aft face, further aft
+    than the file places it, and so its CG. OpenRocket places it as the file says (InnerTube.getMotorPosition: the
+    tube's length less the motor's, plus the overhang), and so does windtunnel, saying where it really stands."""
+    if not mounted:
+        return
+    mount = mounted[0][1]
+    front = mount.x_aft - mount.motor.length
+    for block in (c for c in kids(el) if c.tag == "engineblock"):
+        length = m.number(block, "length", 0.005)   # EngineBlock(): 5 mm
+        b0 = m.place(block, frame, length)
+        b1 = b0 + length
+        if not (front < b1 - BLOCK_FIT and mount.x_aft > b1):   # clear of it, or the block is behind the motor
+            continue
+        over = b1 - front
+        overhang = mount.x_aft - (mount.mount_aft if mount.mount_aft is not None else frame.x0 + frame.length)
+        m.say(f"{name}: the {mount.motor.designation}'s forward end ({1000 * front:.4g} mm from the nose tip) runs "
+              f"{1000 * over:.3g} mm into '{name_of(block)}' ({1000 * b0:.4g}–{1000 * b1:.4g} mm), where no motor "
+              f"fits: built so it stops against the block, {1000 * over:.3g} mm further aft (<overhang> "
+              f"{1000 * (overhang + over):.3g} mm, not {1000 * overhang:.3g} mm), its CG with it; read as the file "
+              "places it, as OpenRocket does")
+        return
 
 
 def _within_parent(m, el, name: str, x0: float, length: float, frame: Frame) -> None:
