@@ -213,7 +213,8 @@ def test_a_motor_no_bundled_curve_matches_flies_openrockets_stored_thrust():
     assert 2.0 < rocket.motor.motor.total_impulse < 2.3                       # not the bundled 2.32 N·s
     assert (rocket.motor.motor.total_mass, rocket.motor.motor.burnout_mass) == pytest.approx((0.014, 0.010))
     quest = load(path, config="4")                                            # Quest C12: not bundled at all
-    assert quest.motor is not None and "not in the bundled library; flown with the thrust" in quest.warnings[-1]
+    assert quest.motor is not None and any("not in the bundled library; flown with the thrust" in w
+                                           for w in quest.warnings)   # (its warning on the engine block follows)
 
 
 def rocket_config_id(root, number):

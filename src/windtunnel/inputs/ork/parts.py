@@ -8,6 +8,7 @@ tubes, and returns (its own part references, its fore end) for the overrides.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -86,7 +87,7 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
         before = len(m.out.motors)
         motor_mount(m, mm, name, x0 + length, count, stage_index, bore=2.0 * ri, fore=x0)
         _off_axis(m, el, name, m.out.motors[before:], axis)
-        _into_block(m, el, name, m.out.motors[before:], Frame(x0, length, ri, name=name))
+        _into_block(m, el, name, before, Frame(x0, length, ri, name=name))
     m.children(el, Frame(x0, length, ri, name=name, tube_radius=ro, axis=axis), stage_index)
     return own, x0
 
@@ -94,29 +95,34 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
 BLOCK_FIT = 5e-4   # m: motor files give lengths in whole mm (plausibility.MOUNT_LENGTH_FIT's reason)
 
 
-def _into_block(m, el, name: str, mounted, frame: Frame) -> None:
-    """A motor whose forward end runs into an engine block in its own mount tube (a slipped <overhang>: -5 mm where
-    +2 mm seats a C6 against its block): no motor sits there, it stops against the block's aft face, further aft
-    than the file places it, and so its CG. OpenRocket places it as the file says (InnerTube.getMotorPosition: the
-    tube's length less the motor's, plus the overhang), and so does windtunnel, saying where it really stands."""
-    if not mounted:
-        return
-    mount = mounted[0][1]
-    front = mount.x_aft - mount.motor.length
-    for block in (c for c in kids(el) if c.tag == "engineblock"):
-        length = m.number(block, "length", 0.005)   # EngineBlock(): 5 mm
-        b0 = m.place(block, frame, length)
-        b1 = b0 + length
-        if not (front < b1 - BLOCK_FIT and mount.x_aft > b1):   # clear of it, or the block is behind the motor
+def _into_block(m, el, name: str, first: int, frame: Frame) -> None:
+    """A motor whose forward end runs into an engine block in its own mount tube, the block's hole narrower than
+    the motor (a Quest D16, 79.7 mm, in the pods example's 69.85 mm mount at the C6's <overhang>: 9.85 mm into its
+    block): no motor sits there. OpenRocket places it as the file says (InnerTube.getMotorPosition: the tube's
+    length less the motor's, plus the overhang), its CG as far forward; built, it stops against the block's aft
+    face, so it is flown there (the pods' D16: 0.94 cal, not 1.03), and said. ``first``: its mount's index in
+    m.out.motors."""
+    for k in range(first, len(m.out.motors)):
+        stage, mount, where = m.out.motors[k]
+        front = mount.x_aft - mount.motor.length
+        stops = []
+        for block in (c for c in kids(el) if c.tag == "engineblock"):
+            length = m.number(block, "length", 0.005)   # EngineBlock(): 5 mm
+            b0 = m.place(block, frame, length)
+            hole = m.outer_radius(block, frame) - m.number(block, "thickness", 0.005)   # (ring(): its bore)
+            if front < b0 + length - BLOCK_FIT and mount.x_aft > b0 + length and hole < mount.motor.diameter / 2:
+                stops.append((b0 + length, b0, block))
+        if not stops:
             continue
+        b1, b0, block = max(stops, key=lambda s: s[0])
         over = b1 - front
         overhang = mount.x_aft - (mount.mount_aft if mount.mount_aft is not None else frame.x0 + frame.length)
-        m.say(f"{name}: the {mount.motor.designation}'s forward end ({1000 * front:.4g} mm from the nose tip) runs "
-              f"{1000 * over:.3g} mm into '{name_of(block)}' ({1000 * b0:.4g}–{1000 * b1:.4g} mm), where no motor "
-              f"fits: built so it stops against the block, {1000 * over:.3g} mm further aft (<overhang> "
-              f"{1000 * (overhang + over):.3g} mm, not {1000 * overhang:.3g} mm), its CG with it; read as the file "
-              "places it, as OpenRocket does")
-        return
+        m.say(f"{name}: the {mount.motor.designation}'s forward end ({1000 * front:.4g} mm from the nose tip) would "
+              f"run {1000 * over:.3g} mm into '{name_of(block)}' ({1000 * b0:.4g}–{1000 * b1:.4g} mm), where no motor"
+              f" fits: flown where it stops against the block, {1000 * over:.3g} mm further aft (<overhang> "
+              f"{1000 * (overhang + over):.3g} mm, not {1000 * overhang:.3g} mm); OpenRocket places it as the file "
+              "says, its CG that much forward (so --compare's CG differs)")
+        m.out.motors[k] = (stage, replace(mount, x_aft=mount.x_aft + over), where)
 
 
 def _within_parent(m, el, name: str, x0: float, length: float, frame: Frame) -> None:
