@@ -105,3 +105,25 @@ def test_every_table_of_a_staged_report_fits_between_the_margins(run_cli, tmp_pa
     assert code == 0, err
     assert any(header == "configuration" for *_, header in drawn)
     assert [d for d in drawn if d[0] > d[1] + 1e-9] == []
+
+
+def test_the_mass_chart_keeps_its_axis_labels_above_the_footer():
+    """Where the bars alone just fitted, the tick labels and "mass, g" below them ran over the page footer
+    (tube-fin-rocket.ork's page 2): at every start on the page the chart, labels included, ends above it."""
+    import matplotlib as mpl
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from windtunnel.present.report_components import mass_chart
+    from windtunnel.present.report_layout import Pages
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml"))
+    with mpl.rc_context(report.STYLE):
+        for start in range(150, 270, 3):
+            pages = Pages("a4", "test")
+            pages.new_page("Components")
+            pages.y = float(start)
+            mass_chart(pages, a, a.launch.mass)
+            fig = pages.fig
+            FigureCanvasAgg(fig).draw()
+            [ax] = fig.axes
+            low = ax.get_tightbbox(fig.canvas.get_renderer()).y0 / fig.bbox.height   # figure fraction, from below
+            assert low >= pages.fy(pages.bottom) - 1e-3, f"from y {start} mm the labels end below the page's bottom"

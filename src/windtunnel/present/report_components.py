@@ -134,17 +134,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
                "(masses, lugs, cylinders at small α) carry no normal force in Barrowman's method.", size=7,
                color=GREY, after=2.0)
 
-    parts = breakdown(a.parts)
-    if parts:
-        height = 8.0 + (BAR_TWO_LINES if any("\n" in _bar_label(p.name) for p in parts) else BAR) * len(parts)
-        heading = ("Mass breakdown of the airframe without its motor (named but not found)"
-                   if r.motors_missing and r.motor is None else
-                   "Mass breakdown of the parts modelled (not of a whole rocket)" if not r.cp_assessed else
-                   f"Mass breakdown {stability.launch_state(r)}")
-        pages.heading(heading, keep=height)   # the chart with its heading
-        _mass_bars(pages.axes(height, left=pages.left + 48, width=pages.text_width - 68), parts,
-                   total if known else None, mu)
-        pages.y += 7.0   # (its axis label clear of the heading below)
+    mass_chart(pages, a, total if known else None)
     if not r.cp_assessed:
         pages.heading("Angle of attack and Mach number")
         pages.text("Not assessed: the model is not of a whole rocket (see the summary), so a CP against angle of "
@@ -182,6 +172,24 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
                f"{site_words(a.extras.get('site'))}); the propellant burns in proportion to the impulse delivered, "
                "the motor's CG fixed at its mid-length. Margin bands: red unstable, yellow marginal, blue "
                "overstable.", size=7, color=GREY)
+
+
+def mass_chart(pages: Pages, a: Analysis, total: float | None) -> None:
+    """The mass breakdown with its heading, kept on one page with its tick and axis labels below the bars (they ran
+    over the footer where the bars alone just fitted); ``total``: the rocket's mass, None where it is not known."""
+    r = a.rocket
+    parts = breakdown(a.parts)
+    if not parts:
+        return
+    height = 8.0 + (BAR_TWO_LINES if any("\n" in _bar_label(p.name) for p in parts) else BAR) * len(parts)
+    heading = ("Mass breakdown of the airframe without its motor (named but not found)"
+               if r.motors_missing and r.motor is None else
+               "Mass breakdown of the parts modelled (not of a whole rocket)" if not r.cp_assessed else
+               f"Mass breakdown {stability.launch_state(r)}")
+    # the chart with its heading and its labels (heading() counts its line, not the 2.6 mm around it)
+    pages.heading(heading, keep=height + LABELS_BELOW + 2.6)
+    _mass_bars(pages.axes(height, left=pages.left + 48, width=pages.text_width - 68), parts, total, r.mass_unit)
+    pages.y += 7.0   # (its axis label clear of the heading below)
 
 
 def burn_mach(a: Analysis, t: np.ndarray) -> np.ndarray | None:
@@ -271,6 +279,7 @@ def breakdown(parts, largest: int = MAX_BARS):
 
 
 BAR, BAR_TWO_LINES = 4.6, 6.6   # mm of chart per bar; with a label on two lines
+LABELS_BELOW = 9.5               # mm below the bars for their tick labels and axis label (measured: 9.0)
 LABEL_CHARS = 30               # of a bar's label line in the chart's left margin
 
 
