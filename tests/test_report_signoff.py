@@ -147,7 +147,7 @@ def test_the_sign_off_names_what_the_verdict_was_judged_by(tmp_path):
         return text[start:text.index("Measured CG, ready to fly", start)]
     strict, lenient = signed(), signed("--min-margin", "0", "--wind-limit", "2 m/s", "--motor", "B6-4")
     assert "(bundled)" not in strict and "required" not in strict   # (its motor file is named with its digest)
-    assert "; B6-4 (bundled), ≥ 0 cal required, 2 m/s wind limit" in lenient, lenient
+    assert "; Estes B6-4 (bundled), ≥ 0 cal required, 2 m/s wind limit" in lenient, lenient   # (SCR's B6 too)
 
 
 def test_the_sign_off_names_every_setting_the_verdict_was_judged_by():
@@ -164,3 +164,20 @@ def test_the_sign_off_names_every_setting_the_verdict_was_judged_by():
                             site_text="1190 m", temperature=30, rail_text="8 ft"))
     assert judged.endswith("overstable above 4 cal, CP at Mach 0.5, 8 ft = 2438.4 mm rail, site 1190 m, 30 °C, "
                            "flown in 4.0 m/s of wind"), judged
+
+
+def test_the_sign_off_names_the_maker_of_a_motor_several_makers_sell(write_design):
+    """The EP-R1 .ork flies a Klima C6-3 (9.99 N·s); its sign-off said "C6-3 (bundled)", and `--motor C6-3` is
+    Estes' (8.82 N·s): the catalogue has six makers' C6s. A designation of one maker's stays as sold."""
+    import windtunnel
+    from windtunnel.inputs.motors import of_base
+    from windtunnel.present.report_summary import _bundled_words
+    alpha = (EXAMPLES / "alpha.toml").read_text("utf-8")
+
+    def signed(motor: str) -> str:
+        text = alpha.replace('file = "Estes_C6.eng"', f'designation = "{motor}"')
+        return _bundled_words(windtunnel.load(write_design(text)).motor)
+    assert len({m.manufacturer for m in of_base("C6")}) > 1 and len({m.manufacturer for m in of_base("D12")}) == 1
+    assert signed("Klima C6-3") == "Klima C6-3 (bundled)"
+    assert signed("C6-3") == "Estes C6-3 (bundled)"
+    assert signed("D12-5") == "D12-5 (bundled)"

@@ -136,12 +136,20 @@ def build_line(a: Analysis) -> str:
 
 
 def _bundled_words(mount) -> str:
-    """A motor of the bundled catalogue as the sign-off names it, as sold and as flown: "C6-3 (bundled)",
-    "K550W-P (bundled)", "H128W-14A drilled to 8 s (bundled)" (``MotorMount.sold_name``)."""
+    """A motor of the bundled catalogue as the sign-off names it, as sold and as flown: "K550W-P (bundled)",
+    "H128W-14A drilled to 8 s (bundled)" (``MotorMount.sold_name``); with its maker where the catalogue has another
+    maker's of that name: "Klima C6-3 (bundled)" (six makers' C6s, 7.5 to 10 N·s: "C6-3" named no one curve)."""
     from ..inputs.delays import PLUGGED, PLUGGED_SECONDS
+    from ..inputs.motors import of_base, split_designation
+    m = mount.motor
+    try:
+        makers = {other.manufacturer for other in of_base(split_designation(m.designation)[0])}
+    except KeyError:   # a designation the catalogue's reading does not split: as it is
+        makers = set()
+    maker = f"{m.manufacturer} " if len(makers | {m.manufacturer}) > 1 and m.manufacturer else ""
     if mount.delay is not None and mount.delay >= PLUGGED_SECONDS:   # RockSim's "100": no charge at all
-        return f"{mount.motor.designation}-{PLUGGED} (bundled)"
-    return f"{mount.sold_name} (bundled)"
+        return f"{maker}{m.designation}-{PLUGGED} (bundled)"
+    return f"{maker}{mount.sold_name} (bundled)"
 
 
 def _settings_words(a: Analysis) -> list[str]:
