@@ -240,3 +240,16 @@ def test_the_terminal_table_shows_the_checks_that_warn(run_cli, tmp_path, write_
     assert code == 0, err
     header, row = out.splitlines()[:2]
     assert "warned_checks" in header.split() and "size" in row.split() and row.split()[2] == "go", out
+
+
+def test_a_folder_named_as_well_as_the_folder_around_it_is_not_said_left_out(tmp_path):
+    """`batch club/ club/juniors/` said "left out 1 (… a folder inside is not searched: name it …): club/juniors/"
+    and then analysed juniors/'s files, as named: the note was wrong. A folder inside that is not named still is."""
+    from windtunnel.studies.batch import expand
+    import shutil
+    for folder in ("juniors", "old"):
+        (tmp_path / folder).mkdir()
+        shutil.copy(EXAMPLES / "alpha.toml", tmp_path / folder / "alpha.toml")
+    files, left, _ = expand([str(tmp_path), str(tmp_path / "juniors")])
+    assert tmp_path / "juniors" / "alpha.toml" in files
+    assert left == [f"{tmp_path / 'old'}/"]

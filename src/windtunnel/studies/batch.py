@@ -93,6 +93,9 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
                      + ", ".join(map(str, motors)))
     notes += [f"{p} is named {times[p.resolve()]} times (by its name, a folder or a glob): one row"
               for p in files if times[p.resolve()] > 1]
+    # a folder inside one named, named itself ("club/ club/juniors/"), is searched: not "left out", as it was said
+    named = {Path(a).resolve() for a in arguments if Path(a).is_dir()}
+    left = [p for p in left if not (p.endswith("/") and Path(p).resolve() in named)]
     return files, left, notes
 
 
