@@ -275,3 +275,21 @@ def test_an_open_mesh_refused_says_why_it_is_open(tmp_path, run_cli, alpha_mm):
     path.write_bytes(meshing.stl_bytes(alpha_mm[~aft]))
     line = fails_cleanly(run_cli, path, "--material", "PLA", expect="not watertight, even after repair: ")
     assert "edges had no partner" in line
+
+
+@pytest.mark.parametrize("end", ["endfacet\n", "", "endf"])
+def test_an_ascii_stl_cut_between_facets_is_named_truncated(tmp_path, run_cli, alpha_mm, end):
+    """The Alpha as ASCII, its last fin's facets cut off (a copy stopped): read as a two-fin rocket, or refused as
+    "the mesh is open" ("give --mass" then analysed it) or "no body of revolution", never as cut short; only a file
+    ending inside a facet's vertex lines was. Without its closing 'endsolid' it is truncated, wherever it ends."""
+    from windtunnel.inputs.mesh.read import read
+    facets = "".join("facet normal 0 0 0\n outer loop\n" + "".join(f"  vertex {x:.6f} {y:.6f} {z:.6f}\n"
+                                                                   for x, y, z in t) + " endloop\nendfacet\n"
+                     for t in alpha_mm)
+    whole = tmp_path / "whole.stl"
+    whole.write_text(f"solid alpha\n{facets}endsolid alpha\n")
+    assert len(read(whole)[0]) == len(alpha_mm)   # the file whole reads
+    cut = facets[:facets.rindex("endfacet\n", 0, len(facets) // 2)] + end   # after an 'endloop', then as ``end``
+    path = tmp_path / "cut.stl"
+    path.write_text("solid alpha\n" + cut)
+    fails_cleanly(run_cli, path, "--material", "PLA", expect="truncated ASCII STL: the file ends after ")

@@ -155,6 +155,9 @@ _NUMBER = rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?
 _VERTEX = re.compile(rb"vertex\s+(" + _NUMBER + rb")\s+(" + _NUMBER + rb")\s+(" + _NUMBER + rb")", re.I)
 
 
+NEWLINE = b"\n"
+
+
 def _ascii(data: bytes, file: str) -> np.ndarray:
     """ASCII STL: every ``vertex x y z`` line, three to a facet."""
     lower = data.lower()
@@ -167,6 +170,11 @@ def _ascii(data: bytes, file: str) -> np.ndarray:
         raise _malformed_line(data, file) or InputError(
             file, "", f"malformed ASCII STL: {facets} facets but {len(found)} readable vertex lines (each facet needs "
                       "3 'vertex x y z' lines)")
+    last = lower.rstrip().rsplit(NEWLINE, 1)[-1].strip()
+    if not last.startswith(b"endsolid"):   # cut short between whole facets: it read as an open or partial rocket
+        raise InputError(file, f"line {data.rstrip().count(NEWLINE) + 1}",
+                         f"truncated ASCII STL: the file ends after {facets} whole facets with no closing 'endsolid' "
+                         "line (cut short in the export or the copy?); export it again")
     try:
         values = np.array(found, dtype=np.float64)
     except ValueError:
