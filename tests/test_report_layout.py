@@ -127,3 +127,27 @@ def test_the_mass_chart_keeps_its_axis_labels_above_the_footer():
             [ax] = fig.axes
             low = ax.get_tightbbox(fig.canvas.get_renderer()).y0 / fig.bbox.height   # figure fraction, from below
             assert low >= pages.fy(pages.bottom) - 1e-3, f"from y {start} mm the labels end below the page's bottom"
+
+
+def test_the_two_legends_of_the_angle_of_attack_page_do_not_overlap(monkeypatch):
+    """A bare mesh's CG is "CG without a motor (assumed: as solid PLA) 90.49 mm": the CP(α) legend, that wide, ran
+    into the pivot map's beside it and hid the readings ("pivot reading at 15°: 73.98 mm" under "returns", the
+    contest's rt_demo.stl). Their long labels now take two lines. (The Alpha design with that label: quicker.)"""
+    import matplotlib as mpl
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.text import Text
+
+    from windtunnel.present import report_text
+    from windtunnel.present.report_alpha import alpha_page
+    from windtunnel.present.report_layout import Pages
+    monkeypatch.setattr(report_text, "cg_assumed_text", lambda rocket: " (assumed: as solid PLA)")
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml"))
+    with mpl.rc_context(report.STYLE):
+        pages = Pages("a4", a.rocket.name)
+        alpha_page(pages, a)
+        fig = pages.fig
+        FigureCanvasAgg(fig).draw()
+        r = fig.canvas.get_renderer()
+        boxes = [ax.get_legend().get_window_extent(r) for ax in fig.axes if ax.get_legend() is not None]
+    assert "(assumed: as solid" in " ".join(t.get_text() for t in fig.findobj(Text)) and len(boxes) == 2
+    assert not boxes[0].overlaps(boxes[1]), boxes

@@ -73,10 +73,13 @@ def draw_cp_vs_alpha(ax, exp, legend_at=None) -> None:
     if legend_at is None:
         ax.get_figure(root=False).legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2,
                                          fontsize=7, frameon=False)
-    else:
-        ax.legend(loc="upper center", bbox_to_anchor=legend_at, bbox_transform=ax.get_figure(root=True).transFigure,
-                  ncol=2,
-                  fontsize=6, frameon=False, borderaxespad=0.0)
+    else:   # in half the page beside the map's legend: a label longer than the usual widest (the CLA's, 31
+        # characters) in two lines; "CG without a motor (assumed: as solid PLA) 90.49 mm" ran over the map's legend
+        import textwrap
+        handles, labels = ax.get_legend_handles_labels()
+        ax.legend(handles, [textwrap.fill(t, 31) for t in labels], loc="upper center", bbox_to_anchor=legend_at,
+                  bbox_transform=ax.get_figure(root=True).transFigure, ncol=2, fontsize=6, frameon=False,
+                  borderaxespad=0.0)
 
 
 def _outline(exp):
@@ -190,6 +193,10 @@ def draw_pivot_map(ax_map, ax_outline, exp, colorbar: bool = False, legend_at=No
     where = (dict(loc="upper left") if legend_at is None else
              dict(loc="upper center", bbox_to_anchor=legend_at, bbox_transform=ax_map.figure.transFigure, ncol=2,
                   frameon=False, borderaxespad=0.0))
+    if legend_at is not None:   # in half the page beside the CP(α) legend: a label longer than "returns (nose back
+        import textwrap         # into the wind)" in two lines (the CG's "(assumed: as solid PLA)" ran into the other)
+        for h in handles:
+            h.set_label(textwrap.fill(h.get_label(), 33))
     ax_map.legend(handles=handles, fontsize=6, framealpha=0.92, title="deeper colour: stronger turn",
                   title_fontsize=5.5, **where)
     fore, aft = draw_outline(ax_outline, exp, k)
