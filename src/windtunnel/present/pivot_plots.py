@@ -43,6 +43,15 @@ def _marks(exp) -> dict:
     return {**cg, "barrowman": exp.barrowman_cp, "lateral": exp.lateral_centroid}
 
 
+def _two_lines(label: str, width: int) -> str:
+    """``label`` wrapped at ``width`` characters, a parenthesis kept whole: "CG without a motor\n(assumed: as solid
+    PLA) 90.49 mm", its assumption never split from itself."""
+    import re
+    import textwrap
+    kept = re.sub(r"\([^)]*\)", lambda m: m.group(0).replace(" ", "\u00a0"), label)   # (no break inside)
+    return textwrap.fill(kept, width, break_long_words=False).replace("\u00a0", " ")
+
+
 def draw_cp_vs_alpha(ax, exp, legend_at=None) -> None:
     """CP(α) of the model with CG, Barrowman CP and centre of lateral area marked, and the memo's readings.
 
@@ -75,9 +84,8 @@ def draw_cp_vs_alpha(ax, exp, legend_at=None) -> None:
                                          fontsize=7, frameon=False)
     else:   # in half the page beside the map's legend: a label longer than the usual widest (the CLA's, 31
         # characters) in two lines; "CG without a motor (assumed: as solid PLA) 90.49 mm" ran over the map's legend
-        import textwrap
         handles, labels = ax.get_legend_handles_labels()
-        ax.legend(handles, [textwrap.fill(t, 31) for t in labels], loc="upper center", bbox_to_anchor=legend_at,
+        ax.legend(handles, [_two_lines(t, 32) for t in labels], loc="upper center", bbox_to_anchor=legend_at,
                   bbox_transform=ax.get_figure(root=True).transFigure, ncol=2, fontsize=6, frameon=False,
                   borderaxespad=0.0)
 
@@ -194,9 +202,8 @@ def draw_pivot_map(ax_map, ax_outline, exp, colorbar: bool = False, legend_at=No
              dict(loc="upper center", bbox_to_anchor=legend_at, bbox_transform=ax_map.figure.transFigure, ncol=2,
                   frameon=False, borderaxespad=0.0))
     if legend_at is not None:   # in half the page beside the CP(α) legend: a label longer than "returns (nose back
-        import textwrap         # into the wind)" in two lines (the CG's "(assumed: as solid PLA)" ran into the other)
-        for h in handles:
-            h.set_label(textwrap.fill(h.get_label(), 33))
+        for h in handles:       # into the wind)" in two lines (the CG's "(assumed: as solid PLA)" ran into the other)
+            h.set_label(_two_lines(h.get_label(), 33))
     ax_map.legend(handles=handles, fontsize=6, framealpha=0.92, title="deeper colour: stronger turn",
                   title_fontsize=5.5, **where)
     fore, aft = draw_outline(ax_outline, exp, k)
