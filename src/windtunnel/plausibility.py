@@ -420,6 +420,13 @@ def _weighed_bounds(c, part) -> tuple[float, float, tuple[str, str]]:
     return thin, solid, (f"with a {units.to(wall, 'mm'):g} mm wall", "solid")
 
 
+def _weighed_apart(c, part, mass: float) -> bool:
+    """Whether a weighed ``mass`` (kg) of design part ``c`` lies over WEIGHED_SPREAD times outside its material's
+    bounds (``_weighed_bounds``)."""
+    lo, hi, _ = _weighed_bounds(c, part)
+    return lo > 0 and not lo / WEIGHED_SPREAD <= mass <= hi * WEIGHED_SPREAD
+
+
 def _weighed_masses(rocket: Rocket) -> list[Finding]:
     """A design part's weighed ``mass`` beside its own material (a ``material`` or ``density`` given too), over
     WEIGHED_SPREAD times outside what that material weighs for its size (``_weighed_bounds``): a number in another
@@ -434,10 +441,10 @@ def _weighed_masses(rocket: Rocket) -> list[Finding]:
         st = c.structure
         if st.mass is None or not st.mass > 0 or not st.density > 0:
             continue
+        if not _weighed_apart(c, part, st.mass):
+            continue
         lo, hi, basis = _weighed_bounds(c, part)
         least, most = lo / WEIGHED_SPREAD, hi * WEIGHED_SPREAD
-        if not lo > 0 or least <= st.mass <= most:
-            continue
         number, unit = units.split(st.written, rocket.mass_unit) if st.written else (
             units.to(st.mass, rocket.mass_unit, "mass"), rocket.mass_unit)
         own = part(_with_structure(c, mass=None, cg=None)).mass   # as the model reads the material, wall or solid
@@ -620,7 +627,8 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
     `[[mass]] name = "rocket", mass = 42` at the tube's middle: flown at 84.6 g, 1.77 cal, GO). One inside the nose
     cone is a nose weight (25 g of lead in a 28 g rocket is built), and a payload that heavy is built too (an egg
     lofter's egg), so it warns, with the margin without it; where that fails and the one shown passes, ready is
-    INCOMPLETE, one reading GO and the other NO-GO."""
+    INCOMPLETE, one reading GO and the other NO-GO. A part's own weighed ``mass`` that is the whole rocket's is
+    asked alike (``_whole_weighed_parts``), the other reading its material's mass."""
     if written_unit(rocket) is None or rocket.mesh is not None:
         return []
     structure = sum(p.mass for p in structure_parts(rocket))
@@ -631,30 +639,67 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
 
     def weight(kg: float) -> str:
         return f"{units.to(kg, grams, 'mass'):.3g} {grams}"
-    for m in rocket.masses:
-        if m.origin != "given" or not m.mass > 0 or m.x < nose:
-            continue
-        airframe = structure - m.mass          # the rest of the rocket without the motor, and with it
+    # (the part as read, as read the other way, what that way is, the component weighed: None for a [[mass]])
+    asked = [(read, replace(read, mass=0.0, inertia=0.0), "without it", None) for m in rocket.masses
+             if m.origin == "given" and m.mass > 0 and m.x >= nose
+             for read in [Part(m.name, "mass", m.mass, m.x, m.inertia, m)]]
+    asked += [(read, own, f"read as its material's {weight(own.mass)}{wall},", (c, wall)) for read, own, c, wall in
+              _whole_weighed_parts(rocket)]
+    for read, other, way, weighed in asked:
+        # the rest of the rocket, the part read the other way (a [[mass]] left out, a part as its material), without
+        # the motor and with it: a part's own mass typed as the whole's replaces that part's, a [[mass]] adds to it
+        airframe = structure - read.mass + other.mass
         rests = [(airframe, "without its motor" if motor is not None else "")]
         if motor is not None:
             rests.insert(0, (airframe + motor.mass, "with its motor"))
-        near = [(rest, how) for rest, how in rests if rest > 0 and abs(m.mass - rest) <= WHOLE_MASS * rest]
+        near = [(rest, how) for rest, how in rests if rest > 0 and abs(read.mass - rest) <= WHOLE_MASS * rest]
         if not near:
             continue
         rest, how = near[0]
-        read = Part(m.name, "mass", m.mass, m.x, m.inertia, m)
-        got = _reread(rocket, [(read, replace(read, mass=0.0, inertia=0.0), 1)])
+        got = _reread(rocket, [(read, other, 1)])
         text, lowers = "", None
         if got.moved and got.margin is not None and not rocket.cg_measured and abs(got.moved[0]) >= 0.005:
-            text, lowers = (f"; without it the launch margin is {got.margin - got.moved[0]:.2f} cal, not "
+            text, lowers = (f"; {way} the launch margin is {got.margin - got.moved[0]:.2f} cal, not "
                             f"{got.margin:.2f}", got.moved[0])
-        return [Finding("size", "warn", weight(m.mass), f"not the {weight(rest)} rocket",
-                        f"'{m.name}' ({weight(m.mass)}) weighs as much as all the rest of the rocket "
-                        f"({weight(rest)}{' ' + how if how else ''}): is it the whole rocket, weighed? A [[mass]] is "
-                        f"added to the parts, so the rocket is flown at {weight(flown)}; leave it out (a part weighed "
-                        f"goes in that part's own mass), or keep it for a payload that heavy (a measured --cg settles "
-                        f"the margin){text}", lowers=lowers, undecided=True)]
+        rest_said = f"{weight(rest)}{' ' + how if how else ''}"
+        if weighed is None:
+            said = (f"'{read.name}' ({weight(read.mass)}) weighs as much as all the rest of the rocket ({rest_said}):"
+                    f" is it the whole rocket, weighed? A [[mass]] is added to the parts, so the rocket is flown at "
+                    f"{weight(flown)}; leave it out (a part weighed goes in that part's own mass), or keep it for a "
+                    f"payload that heavy (a measured --cg settles the margin)")
+        else:
+            c, wall = weighed
+            said = (f"'{read.name}': mass = {weight(read.mass)}, {read.mass / other.mass:.3g} times what its "
+                    f"{materials.known(c.structure.material) or f'{c.structure.density:g} kg/m³'} weighs for its "
+                    f"size{wall} ({weight(other.mass)}), and what the whole rocket weighs with it at that "
+                    f"({rest_said}): is it the whole rocket, weighed? A part's mass is its own alone, so the rocket "
+                    f"is flown at {weight(flown)}; give the part's own, or keep it for a part that heavy (a weight "
+                    f"built in is better a [[mass]] at its place; a measured --cg settles the margin)")
+        limit = (f"not the {weight(rest)} rocket" if weighed is None else
+                 f"≤ {WEIGHED_SPREAD:g} × its {weight(other.mass)}")
+        return [Finding("size", "warn", weight(read.mass), limit, said + text, lowers=lowers, undecided=True)]
     return []
+
+
+def _whole_weighed_parts(rocket: Rocket) -> list[tuple[Part, Part, object, str]]:
+    """(the part as read, as its material's, the component, that reading's wall in words) of a design's nose cone,
+    body tube, transition or fins whose weighed ``mass`` is over WEIGHED_SPREAD times what its own material gives for
+    its size as the model reads it (its wall as given; a shell's with none SHELL_WALL's, a wood's solid): a whole
+    rocket's weight, ``_whole_rocket_masses`` asks. A judgement call: a nose weight or a brass tip built in makes a
+    nose two or three times its shell (the Alpha's 5.1 g nose weighed 10.6 g is not asked), the whole 43 g rocket
+    typed as its mass is 8 times it; a part heavier than its material allows at all is ``_weighed_masses``'s, asked
+    there with the unit that fits."""
+    found = []
+    for _, c, part in _design_parts(rocket):
+        st = c.structure
+        if st.mass is None or not st.mass > 0 or not st.density > 0 or _weighed_apart(c, part, st.mass):
+            continue
+        # a shell read solid for want of a wall: as built, with SHELL_WALL's (solid_shells' reading)
+        walled = isinstance(c, BodySegment) and _read_solid(c)
+        own = part(_with_structure(c, mass=None, **({"thickness": SHELL_WALL} if walled else {})))
+        if own.mass > 0 and st.mass > WEIGHED_SPREAD * own.mass:
+            found.append((part(c), own, c, f" with a {units.to(SHELL_WALL, 'mm'):.2g} mm wall" if walled else ""))
+    return found
 
 
 # a bare [[mass]] in a file of this mass unit, read in the next smaller unit its builder may have weighed it in
@@ -2088,9 +2133,15 @@ def _solid(rocket: Rocket) -> list[tuple[BodySegment, int, str]]:
     from .aero.barrowman import pod_part_name
     segments = [(s, 1, s.name) for s in rocket.body] + [(s, pod.count, pod_part_name(pod, s)) for pod in rocket.pods
                                                          for s in pod.body]
-    return [(s, n, name) for s, n, name in segments if s.kind in ("nose", "transition")
-            and s.structure.thickness is None and s.structure.mass is None and not s.structure.solid
-            and materials.shell(s.structure.material, s.structure.density) and SHELL_WALL < max(s.r_fore, s.r_aft)]
+    return [(s, n, name) for s, n, name in segments if s.structure.mass is None and _read_solid(s)]
+
+
+def _read_solid(s: BodySegment) -> bool:
+    """Whether a design's nose cone or transition of a shell material is read solid for want of a wall ``thickness``
+    (not said solid), though no such part is built so."""
+    st = s.structure
+    return (s.kind in ("nose", "transition") and st.thickness is None and not st.solid
+            and materials.shell(st.material, st.density) and SHELL_WALL < max(s.r_fore, s.r_aft))
 
 
 class _Hollowed(NamedTuple):
