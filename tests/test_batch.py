@@ -253,3 +253,39 @@ def test_a_folder_named_as_well_as_the_folder_around_it_is_not_said_left_out(tmp
     files, left, _ = expand([str(tmp_path), str(tmp_path / "juniors")])
     assert tmp_path / "juniors" / "alpha.toml" in files
     assert left == [f"{tmp_path / 'old'}/"]
+
+
+def test_an_ork_whose_other_configurations_are_no_go_says_so_in_its_row_and_report(run_cli, tmp_path):
+    """The 3D-printable rocket's row and report read `go` for its default B6-4 alone, where analyze --all-configs
+    judges its three C6 configurations NO-GO at 0.86 cal: a signed page that read go for every motor it names."""
+    printable = ORK.parent / "3d-printable-nose-cone-and-fins.ork"
+    code, out, err = run_cli("analyze", printable, "--all-configs", "--json")
+    assert code == 0, err
+    judged = json.loads(out)["motor_configurations"]
+    default = next(r for r in judged if r["default"])
+    differ = [f"{r['config']} {r['name']}" for r in judged if r["ready"] != default["ready"]]
+    assert differ   # (the file's point: its C6 configurations are no-go)
+    table, reports = tmp_path / "b.csv", tmp_path / "r"
+    code, shown, err = run_cli("batch", printable, "-o", table, "--report-dir", reports, "--workers", "1")
+    assert code == 0, err
+    row = next(csv.DictReader(io.StringIO(table.read_text())))
+    assert row["ready"] == default["ready"] and row["warning_count"] != "0"
+    others = row["other_configurations"]
+    assert all(name in others for name in differ) and "--all-configs" in others
+    assert row["other_configurations"] in shown
+    import pypdf
+    page1 = " ".join(pypdf.PdfReader(reports / "3d-printable-nose-cone-and-fins.pdf").pages[0].extract_text().split())
+    assert "Other motor configurations" in page1 and all(name in page1 for name in differ), page1
+
+
+def test_an_ork_of_one_configuration_judges_no_other(run_cli, tmp_path, monkeypatch):
+    """Only a file of several configurations has others to judge: batch of the rest does no extra work."""
+    from windtunnel.commands import configs
+
+    def judged_rows(*args, **kwargs):
+        raise AssertionError("judged another configuration")
+    monkeypatch.setattr(configs, "judged_rows", judged_rows)
+    code, out, err = run_cli("batch", ORK.parent / "tube-fin-rocket.ork", EXAMPLES / "alpha.toml", "--workers", "1",
+                             "--json")
+    assert code == 0, err
+    assert [r["error"] for r in json.loads(out)["rows"]] == [None, None]

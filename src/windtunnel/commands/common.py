@@ -542,7 +542,8 @@ def write_table(path: str, rows: list[dict], names: list[str], document: dict) -
 
 
 # (warned_checks: a GO whose checks warn, a kg-for-g parachute or a wind limit of 0.5 m/s, is not read as clean)
-TABLE_SHOWN = ("motor_configuration", "ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal",
+TABLE_SHOWN = ("motor_configuration", "other_configurations", "ready", "verdict", "failed_checks", "warned_checks",
+               "min_margin_cal",
                "launch_margin_cal", "burnout_margin_cal", "wind_margin_cal", "apogee_altitude")
 
 

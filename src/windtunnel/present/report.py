@@ -36,6 +36,7 @@ class Context:
     when: datetime | None = None
     command: str = ""                  # the command line that made the report, for reproduction
     configurations: tuple = ()         # multi-stage: (label, Analysis) per flight configuration, stack first
+    other_configurations: str = ""     # an .ork's other motor configurations of another go / no-go (configs.differing)
 
 
 def build(analysis: Analysis, paper: str = "a4", context: Context = Context()) -> list:

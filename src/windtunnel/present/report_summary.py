@@ -67,6 +67,8 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
         pages.text("Source: built in code (no input file)", size=8)
     if r.configuration_words:   # which of the .ork's motor configurations the report covers, above all it says
         pages.text(f"Motor {printable(r.configuration_words, 400)}", size=8, after=0.8)
+    if context.other_configurations:   # a go page must not read as go for every motor the file names
+        pages.text(printable(context.other_configurations, 400), size=8, weight="bold", after=0.8)
     _banner(pages, a)
     flown = f", {r.motor_configuration.short()}" if r.configuration_words else ""
     which = (f"{r.name or 'unnamed design'}{printable(flown, 200)}, report of {when:%Y-%m-%d %H:%M} UTC"

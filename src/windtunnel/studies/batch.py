@@ -161,6 +161,7 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from .assess import assess_file, with_own_launch, with_saved_wind
     from .rows import analysis_row, failure
 
+    cell, others = "", None   # (others: None for a report that is no .ork's)
     try:
         given = options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}
         rocket = load(path, **given)
@@ -171,22 +172,31 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         result = assess_file(path, rocket, options)   # a staged design's staged, as analyze's
         if path.suffix.lower() == ".ork":   # and, as analyze, in its saved simulation's wind too
             result = with_saved_wind(path, rocket, result, options)
+            # its other motor configurations of another go / no-go, judged as analyze --all-configs judges them
+            from ..commands.configs import differing
+            from ..commands.report import INPUT_OPTIONS
+            cell, others = differing(path, result, dict.fromkeys(INPUT_OPTIONS), mach=options.mach,
+                                     min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs
         return {"name": "", "error": failure(exc)}
     row = {"name": rocket.name, **analysis_row(result)}
+    if cell:   # a warning of its row, counted with the others
+        row["other_configurations"] = cell
+        row["warning_count"] += 1
     if report is not None:
         try:   # as report -o refuses a read-only report, a folder of that name, …: this row's error
-            write_report(path, report, given, options)
+            write_report(path, report, given, options, others)
             row["report"] = str(report)
         except Exception as exc:   # noqa: BLE001
             row["error"] = f"report: {failure(exc)}"
     return row
 
 
-def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions) -> None:
+def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions, others: str | None = None) -> None:
     """The report of ``path`` that ``windtunnel report`` writes with the batch's options (``mesh``: the mesh
     options given, for a mesh), into ``report``: the same judgement and context (each flight configuration's
-    page, an .ork's stored simulation beside ours and its notes), its record of how it was made that command."""
+    page, an .ork's stored simulation beside ours and its notes), its record of how it was made that command;
+    ``others``: its row's sentence of the .ork's other configurations (report.judged's), not judged twice."""
     from ..commands import report as report_command
     from ..commands.common import load_input
     from ..outputs import check_target
@@ -197,6 +207,6 @@ def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions) ->
     given = {"mach": options.mach, "min_margin": options.min_margin, "max_margin": options.max_margin,
              **options.typed}
     line = report_command.command_line(path, report, {**mesh, **given, "paper": options.paper})
-    result, context = report_command.judged(path, rocket, inputs, (), given, line)
+    result, context = report_command.judged(path, rocket, inputs, (), given, line, others)
     report_mod.write(result, report, paper=options.paper, context=context)
 

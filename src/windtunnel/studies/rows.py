@@ -10,7 +10,8 @@ import math
 from ..analysis import without_unassessed
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("motor_configuration", "ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "launch_margin_cal",
+ANALYSIS_COLUMNS = ("motor_configuration", "other_configurations", "ready", "verdict", "failed_checks",
+                    "warned_checks", "min_margin_cal", "launch_margin_cal",
                     "burnout_margin_cal", "at_max_mach_margin_cal", "at_max_q_margin_cal",
                     "wind_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
