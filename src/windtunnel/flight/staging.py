@@ -86,11 +86,14 @@ class StagedFlight:
 
     @property
     def motors_fired(self) -> str:
-        """The motors in firing order with the delays flown, as sold: "C6-0 → C6-7", "H180W-P → J350W-14",
-        "H128W-14A drilled to 8 s" (``MotorMount.sold_name``; no delay given: the designation alone)."""
+        """The motors in firing order as sold, each with its own delay: "C6-0 → C6-7", "H180W-P → J350W-14",
+        "H128W-14A drilled to 8 s" (``MotorMount.sold_name``, as the configuration line and sign-off name them: a
+        sustainer deployed at apogee by electronics, no delay flown, is still the H148R-0 it was sold as; no delay
+        given: the delay flown, else the designation alone)."""
         def text(designation, delay, part):   # a designation that already names its delay ("I59WN-P") keeps it
             if part is not None and part.motor is not None and part.motor.motor.designation == designation:
-                return replace(part.motor, delay=delay).sold_name
+                mount = part.motor
+                return (mount if mount.delay is not None else replace(mount, delay=delay)).sold_name
             return designation + (f"-{delay:g}" if delay is not None and "-" not in designation else "")
         parts = self.spent_parts or (None,) * len(self.phases)
         return " → ".join([text(p.motor, p.delay, part) for p, part in zip(self.phases, parts)]
