@@ -240,3 +240,12 @@ def test_readings_that_agree_are_said_once_with_trimesh_centroid(run_cli, tmp_pa
     assert found, reason
     mesh = trimesh.Trimesh(vertices=tris.reshape(-1, 3), faces=np.arange(3 * len(tris)).reshape(-1, 3))
     assert float(found.group(1)) == pytest.approx(mesh.center_mass[0] * 1000, abs=0.2)
+
+@needs_real
+def test_the_coverage_row_of_a_mesh_of_unknown_cg_says_the_cg_is_missing(run_cli):
+    """Its one failing row read "incomplete / every part modelled", where every part is modelled and the build
+    (so the CG) is what is not known."""
+    said = analyze(run_cli, DOM)
+    (row,) = [c for c in said["checks"] if c["name"] == "coverage"]
+    assert row["status"] == "fail" and "CG" in row["value_text"] and "CG" in row["limit_text"], row
+    assert "part" not in row["value_text"] + row["limit_text"], row

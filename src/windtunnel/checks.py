@@ -177,6 +177,20 @@ def _comparison(limit: str) -> str | None:
     return {"≥": "at_least", "≤": "at_most", "±": "within"}.get(limit.strip()[:1])
 
 
+def _missing(rocket) -> tuple[str, str]:
+    """(value, limit) of the coverage row: what the model lacks, and what it needs. A bare mesh's CG unknown is
+    about how it is built, not a part missing ("every part modelled" read as a fault in the shape); a mass missing
+    leaves the aerodynamics whole."""
+    reasons = rocket.incomplete
+    cg = rocket.assumed_cg.reason if rocket.assumed_cg is not None else None
+    parts = [r for r in reasons if r != cg and r not in rocket.mass_only]
+    if parts or not reasons:   # (none: a margin in flight outside the methods, analysis.reason says which)
+        return "incomplete", "every part modelled"
+    if all(r == cg for r in reasons):
+        return "CG not known", "a known CG"
+    return "mass missing", "every part's mass"
+
+
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
            wind_flight=None, staged=None, vehicle=None, unflown: str | None = None, day=None, late_staging=None,
            rail_text: str | None = None, summary: bool = True):
@@ -278,8 +292,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
-        checks.insert(0, Check("coverage", "fail", "incomplete", "every part modelled", None, None, "",
-                                   analysis.reason))
+        checks.insert(0, Check("coverage", "fail", *_missing(rocket), None, None, "", analysis.reason))
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
     # No motor, or one not flown (a mass only assumed: a mesh's CG measured, its weight not), nor its recovery timed:
     # what flies cannot be checked, so no go either.
