@@ -28,6 +28,15 @@ class Frame:
     axis: tuple[float, float] = (0.0, 0.0)
 
 
+def finite_text(el, tag: str) -> float | None:
+    """``el``'s <tag> as a finite number, else None: a stored result or condition, read as saved (never refused)."""
+    try:
+        value = float((el.findtext(tag) or "").strip())
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
+
+
 def kids(el) -> list:
     """The components inside ``el`` (its ``<subcomponents>``), in file order."""
     sub = el.find("subcomponents")

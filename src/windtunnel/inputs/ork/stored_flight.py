@@ -13,6 +13,7 @@ import math
 
 from ...errors import InputError, NotCovered
 from . import stored_wind
+from .read import finite_text
 
 # OpenRocket ends a flight's launch-rod guidance when the rocket has moved the rod's full length
 # (BasicEventSimulationEngine, "Check for launch guide clearance": relativePosition.length() >
@@ -24,15 +25,6 @@ RAIL_NOTE = ("  rail exit: OpenRocket's comes when the rocket has moved the rod'
 # (the row's label, the JSON's key as fly names it, OpenRocket's <flightdata> attribute, the unit)
 STORED = (("apogee", "apogee_altitude", "maxaltitude", "m"), ("max velocity", "max_speed", "maxvelocity", "m/s"),
           ("rail-exit velocity", "rail_exit_speed", "launchrodvelocity", "m/s"))
-
-
-def _number(el, tag: str) -> float | None:
-    """``el``'s <tag> as a finite number, else None."""
-    try:
-        value = float((el.findtext(tag) or "").strip())
-    except ValueError:
-        return None
-    return value if math.isfinite(value) else None
 
 
 def simulation_named(root, name: str, config_id: str | None):
@@ -47,7 +39,7 @@ def simulation_named(root, name: str, config_id: str | None):
 
 def not_numbers(el, tags) -> list[str]:
     """The ``tags`` of ``el`` written but not as a finite number ("NaN", "abc"): read as if not stored."""
-    return [tag for tag in tags if el is not None and (el.findtext(tag) or "").strip() and _number(el, tag) is None]
+    return [tag for tag in tags if el is not None and (el.findtext(tag) or "").strip() and finite_text(el, tag) is None]
 
 
 # The launch conditions ``stored_launch`` reads, and what it flies where one is not a number
@@ -69,15 +61,15 @@ def stored_launch(sim):
                        f"{'a number' if len(bad) == 1 else 'numbers'} "
                        f"({', '.join(repr(c.findtext(t).strip()) for t in bad)}): flown with "
                        f"{', '.join(CONDITION_DEFAULTS[t] for t in bad)} instead")
-    rod = _number(c, "launchrodlength") if c is not None else None
+    rod = finite_text(c, "launchrodlength") if c is not None else None
     if (rod is None or not rod > 0) and "launchrodlength" not in bad:
         differs.append("no rod length stored: flown from a 1 m rail")
     rod = rod if rod is not None and rod > 0 else 1.0
     if c is None:
         return Launch(rail_length=rod), differs
-    angle = _number(c, "launchrodangle") or 0.0
+    angle = finite_text(c, "launchrodangle") or 0.0
     into_wind = (c.findtext("launchintowind") or "true").strip().lower() == "true"
-    site = _number(c, "launchaltitude") or 0.0
+    site = finite_text(c, "launchaltitude") or 0.0
     model = (c.findtext("windmodeltype") or "average").strip().lower()
     speed, turbulence, direction = (v or 0.0 for v in stored_wind.flown(c, site))
     if stored_wind.is_multilevel(c):
@@ -91,12 +83,12 @@ def stored_launch(sim):
     temperature = None
     air = c.find("atmosphere")
     if air is not None and (air.get("model") or "").lower() == "extendedisa":
-        temperature = _number(air, "basetemperature")
-        pressure = _number(air, "basepressure")
+        temperature = finite_text(air, "basetemperature")
+        pressure = finite_text(air, "basepressure")
         usual = standard(site)[1]
         if pressure is not None and abs(pressure / usual - 1) > 0.01:   # 1 %: the air's density, the drag
             differs.append(f"its air of {pressure / 100:.0f} hPa is flown at the standard {usual / 100:.0f} hPa")
-    rod_bearing = None if into_wind else _number(c, "launchroddirection")
+    rod_bearing = None if into_wind else finite_text(c, "launchroddirection")
     return Launch(rail_length=rod, angle=math.radians(angle), atmosphere=Atmosphere.at_site(site, temperature),
                   wind=wind, bearing=rod_bearing), differs
 

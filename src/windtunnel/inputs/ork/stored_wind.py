@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import math
 
+from .read import finite_text
+
 AVERAGE_MODELS = ("average", "pinknoise")   # (OpenRocket 24.12 writes Average; its later WindModelType PinkNoise)
 WIND_HEIGHT = 10.0   # m above the site: the height --wind gives the speed at (flight/wind.py's profile)
 
@@ -20,14 +22,6 @@ WIND_HEIGHT = 10.0   # m above the site: the height --wind gives the speed at (f
 def _attr(el, name: str) -> float | None:
     try:
         value = float(el.get(name, ""))
-    except ValueError:
-        return None
-    return value if math.isfinite(value) else None
-
-
-def _text(el, tag: str) -> float | None:
-    try:
-        value = float((el.findtext(tag) or "").strip())
     except ValueError:
         return None
     return value if math.isfinite(value) else None
@@ -84,4 +78,4 @@ def flown(conditions, site: float = 0.0) -> tuple[float | None, float | None, fl
         got = at_height(conditions, site)
         if got is not None:
             return got
-    return _text(conditions, "windaverage"), _text(conditions, "windturbulence"), _text(conditions, "winddirection")
+    return tuple(finite_text(conditions, tag) for tag in ("windaverage", "windturbulence", "winddirection"))
