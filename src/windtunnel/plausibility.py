@@ -420,10 +420,9 @@ def _weighed_bounds(c, part) -> tuple[float, float, tuple[str, str]]:
     return thin, solid, (f"with a {units.to(wall, 'mm'):g} mm wall", "solid")
 
 
-def _weighed_apart(c, part, mass: float) -> bool:
-    """Whether a weighed ``mass`` (kg) of design part ``c`` lies over WEIGHED_SPREAD times outside its material's
-    bounds (``_weighed_bounds``)."""
-    lo, hi, _ = _weighed_bounds(c, part)
+def _weighed_apart(lo: float, hi: float, mass: float) -> bool:
+    """Whether a weighed ``mass`` (kg) lies over WEIGHED_SPREAD times outside a material's bounds ``lo``–``hi``
+    (``_weighed_bounds``)."""
     return lo > 0 and not lo / WEIGHED_SPREAD <= mass <= hi * WEIGHED_SPREAD
 
 
@@ -441,9 +440,9 @@ def _weighed_masses(rocket: Rocket) -> list[Finding]:
         st = c.structure
         if st.mass is None or not st.mass > 0 or not st.density > 0:
             continue
-        if not _weighed_apart(c, part, st.mass):
-            continue
         lo, hi, basis = _weighed_bounds(c, part)
+        if not _weighed_apart(lo, hi, st.mass):
+            continue
         least, most = lo / WEIGHED_SPREAD, hi * WEIGHED_SPREAD
         number, unit = units.split(st.written, rocket.mass_unit) if st.written else (
             units.to(st.mass, rocket.mass_unit, "mass"), rocket.mass_unit)
@@ -692,7 +691,8 @@ def _whole_weighed_parts(rocket: Rocket) -> list[tuple[Part, Part, object, str]]
     found = []
     for _, c, part in _design_parts(rocket):
         st = c.structure
-        if st.mass is None or not st.mass > 0 or not st.density > 0 or _weighed_apart(c, part, st.mass):
+        if st.mass is None or not st.mass > 0 or not st.density > 0 or \
+                _weighed_apart(*_weighed_bounds(c, part)[:2], st.mass):
             continue
         # a shell read solid for want of a wall: as built, with SHELL_WALL's (solid_shells' reading)
         walled = isinstance(c, BodySegment) and _read_solid(c)

@@ -162,13 +162,13 @@ def _open_area(tris: np.ndarray, fin, angle: float, reach: float) -> float:
     e1, e2 = tris[:, 1] - v0, tris[:, 2] - v0
     h = np.cross(n, e2)
     det = np.einsum("ij,ij->i", e1, h)
+    ok = np.abs(det) > 1e-30
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
     total = 0.0
     for ring in fin.interiors:
         hole = Polygon(ring)
         q = hole.representative_point()
         origin = np.array([q.x, q.y * math.cos(angle), q.y * math.sin(angle)]) - reach * n
-        ok = np.abs(det) > 1e-30
-        inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
         s_ = origin - v0
         u = np.einsum("ij,ij->i", s_, h) * inv
         qv = np.cross(s_, e1)
