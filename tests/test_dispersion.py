@@ -553,3 +553,18 @@ def test_ellipses_of_landings_on_a_line_from_a_truncated_wind_say_what_they_hold
     assert "the landings' extent" in drawn["labels"] and not any("~99 %" in t for t in drawn["labels"])
     hull = dp._hull(east, np.zeros_like(east))
     assert sorted(dp._line_ends(hull)[:, 0]) == [east.min(), east.max()]
+
+
+def test_an_ork_dispersion_says_its_saved_simulations_wind_and_rod(run_cli):
+    """pods-airframes-and-winglets.ork: "fixed: calm", P(no-go) 0.0 % and no warning, where analyze leads with NO-GO in
+    its saved simulation's 2.24 m/s wind and fly notes its 1.22 m rod (here 1 m). Both are now said; stated, neither."""
+    pods = Path(__file__).resolve().parent / "data" / "ork" / "pods-airframes-and-winglets.ork"
+    code, out, err = run_cli("dispersion", pods, "-n", "1", "--workers", "1", "--json")
+    assert code == 0, err
+    said = json.loads(out)["warnings"]
+    assert any("launched from a 1.22 m rod; here the rail is 1 m" in w for w in said), said
+    assert any("flew in wind (2.24 m/s, turbulence 10 %); these flights are in calm air: --wind \"2.235 m/s\" "
+               "--turbulence \"10 %\" flies them in it" in w for w in said), said
+    printable = pods.with_name("3d-printable-nose-cone-and-fins.ork")   # (its saved rod is the 1 m rail's)
+    code, out, err = run_cli("dispersion", printable, "-n", "1", "--workers", "1", "--json", "--wind", "2 m/s")
+    assert code == 0 and json.loads(out)["warnings"] == [], err

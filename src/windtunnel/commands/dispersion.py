@@ -95,6 +95,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     fractions = {key: spread for key, text in (("mass", mass_text), ("cd", cd_text), ("impulse", impulse_text))
                  if text and (spread := bare_fraction(text))}
     warnings = [bare_fraction_warning(f"--{key}", spread) for key, spread in fractions.items()]
+    warnings += _ork_launch_said(design, config, rail_text, wind_text, angle_text, launch)
     bare = {key: f"±{spread}" for key, spread in fractions.items()}   # each bare reading said on the summary line
     if cg_text and (typed := _bare_cg(cg_text, rocket.length_unit)):
         bare["cg"] = typed
@@ -146,6 +147,24 @@ def _stack(design, config):
     if why:
         raise InputError(design, "flight", why)
     return pieces
+
+
+def _ork_launch_said(design, config, rail_text, wind_text, angle_text, launch) -> list[str]:
+    """An .ork flown from another rail, tilt or site than its saved OpenRocket simulations (common.ork_launch_notes),
+    or in calm air where they flew in wind and no --wind is given (saved_wind.py): said, as fly and analyze say it.
+    Unsaid, the pods' "P(no-go) 0.0 %" was of calm air on a 1 m rail, where analyze leads with NO-GO in its saved
+    2.24 m/s (0.90 cal there) and fly notes its 1.22 m rod."""
+    from ..saved_wind import options_text, saved_wind
+    from .common import THIS_CONFIGURATION
+    from .fly import _launch_said
+    said = _launch_said(design, rail_text, None, config, launch, angle_text)   # (no --site-altitude here)
+    saved = saved_wind(design, config, True, wind_text)   # (a rocket that cannot fly whole is refused above)
+    if saved is not None:
+        speed, turbulence = saved
+        air = f"{speed:.3g} m/s" + (f", turbulence {100 * turbulence:.0f} %" if turbulence > 0 else "")
+        said.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} flew in wind ({air}); these flights are "
+                    f"in calm air: {options_text(speed, turbulence)} flies them in it (a ± on --wind spreads it)")
+    return said
 
 
 CG_FINEST = 1e-4   # m: 0.1 mm, finer than any balance point is found
