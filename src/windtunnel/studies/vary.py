@@ -335,6 +335,9 @@ def _range(text: str, spec: str, bare: str):
     if not re.fullmatch(r"[-+]?\d+", count_text) or int(count_text) < 1:
         raise _error(spec, f"the count {count_text!r} must be a whole number ≥ 1")
     count = int(count_text)
+    # the sweep's cap on its grid, before the values are made: a slip of zeros (":100000000") built and checked
+    # each of them, minutes and GBs, before the grid's product was refused (commands/sweep.py checks it too)
+    limits.check("study_variants", count, "", f"--vary {spec}")
     if count == 1 and start != stop:
         raise _error(spec, "a count of 1 takes one value: give START:START:1, or a count ≥ 2")
     unit = u0 or u1
