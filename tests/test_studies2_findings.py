@@ -24,3 +24,19 @@ def test_a_range_count_over_the_cap_is_refused_before_its_values_are_made():
     assert "1,000,001 is outside 1–1,000,000 (variants in one sweep" in str(caught.value)
     assert time.process_time() - start < 0.5   # (the old code took seconds to make the million values)
     assert len(vary.parse("fins[0].span=20:70:1000", data, str(path)).values) == 1000
+
+
+def test_the_margin_histograms_bars_meet_at_the_required_margin():
+    """60 flights, 49 below 1 cal (its title: 81.7 %): the bars left of the red line added to 50, the bins laid by
+    the data's range alone (0.802–1.008 cal held a 1.001 cal flight). Its bins now meet at the required margin."""
+    import numpy as np
+    from windtunnel.present.dispersion_plot import bins
+    rng = np.random.default_rng(5)
+    for required in (1.0, 1.5, 0.184):
+        values = list(rng.uniform(0.184, 1.42, 60)) + [required, 1.001]
+        edges = bins(values, required)
+        counts, edges = np.histogram(values, edges)
+        assert edges[0] <= min(values) and edges[-1] >= max(values) and len(counts) in range(5, 42)
+        left = counts[edges[1:] <= required + 1e-12].sum()
+        assert left == sum(v < required for v in values)
+    assert bins([2.0] * 30, 1.0) == 5 and bins([0.5, 0.7] * 30, 1.0) == 6   # (the line outside the bars: as before)

@@ -88,7 +88,8 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
                f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %\n"
                f"P(no-go) = {100 * facts.get('p_no_go', 0):.1f} % of {facts.get('assessed', len(flown))} samples\n"
                # the share below it that is go, where there is one (a margin below the required fails: checks.py)
-               + (f"({100 * go:.1f} % below {required:g} cal yet go)\n" if go else ""), facts, "min_margin_cal")
+               + (f"({100 * go:.1f} % below {required:g} cal yet go)\n" if go else ""), facts, "min_margin_cal",
+               edge=required)
     if not margins:
         margin.text(0.5, 0.5, f"every flight tumbled ({tumbled})" if tumbled == len(flown) else
                     "no margin assessed", ha="center", va="center", transform=margin.transAxes)
@@ -151,9 +152,23 @@ def _save(fig, path: str) -> None:
     plt.close(fig)
 
 
-def _histogram(ax, values, xlabel: str, title: str, facts: dict, key: str) -> None:
+def bins(values, edge: float | None = None):
+    """The histogram's bins: a tenth of the flights, 5 to 40; with ``edge`` (the required margin) within the values'
+    range, their edges laid on it, so that no bar straddles its line: P(< 1 cal) 81.7 % (49 of 60 flights) was drawn
+    as 50 left of it, a 1.001 cal flight in a bar from 0.802 to 1.008 cal."""
+    count = min(40, max(5, len(values) // 10))
+    low, high = (min(values), max(values)) if len(values) else (0.0, 0.0)
+    if edge is None or not low <= edge <= high or high == low:
+        return count
+    width = (high - low) / count
+    below = math.ceil((edge - low) / width)
+    above = max(1, math.ceil((high - edge) / width))   # (a flight at the edge itself is not below it: right of it)
+    return [edge + width * k for k in range(-below, above + 1)]
+
+
+def _histogram(ax, values, xlabel: str, title: str, facts: dict, key: str, edge: float | None = None) -> None:
     from matplotlib.ticker import MaxNLocator
-    ax.hist(values, bins=min(40, max(5, len(values) // 10)), color="tab:gray", alpha=0.8)
+    ax.hist(values, bins=bins(values, edge), color="tab:gray", alpha=0.8)
     p = facts.get("percentiles", {}).get(key, {})
     for name, style in (("p5", ":"), ("p50", "-"), ("p95", ":")):
         if name in p and p[name] is not None and math.isfinite(p[name]):
