@@ -40,3 +40,14 @@ def test_the_margin_histograms_bars_meet_at_the_required_margin():
         left = counts[edges[1:] <= required + 1e-12].sum()
         assert left == sum(v < required for v in values)
     assert bins([2.0] * 30, 1.0) == 5 and bins([0.5, 0.7] * 30, 1.0) == 6   # (the line outside the bars: as before)
+
+
+def test_a_cg_read_as_analyzes_balance_point_is_refused_with_the_shift_it_means(run_cli):
+    """analyze --cg 190 is a balance point 190 mm from the nose; dispersion's --cg 190 shifts the CG by 190 mm, and
+    was refused as "the launch CG, 374.3 mm is outside this 270.0 mm rocket" with no word of which it reads."""
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--cg", "190")
+    assert code == 2 and out == ""
+    assert ('--cg shifts the computed CG, 184.3 mm: a balance point measured at 190.0 mm is --cg "+5.692 mm"'
+            in err), err
+    code, _, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--cg", "+190 mm")
+    assert code == 2 and "a balance point" not in err   # (a signed one is a shift as typed)

@@ -239,6 +239,11 @@ def _cg_inside(cg, rocket, text: str) -> None:
     mm = number * 1e-3   # the spread's number read in mm: a build tolerance's usual unit
     hint = (f'; did you mean "±{number:g} mm"?' if unit != "mm" and
             0.1 * length <= centre - 3 * mm and centre + 3 * mm <= length else "")
+    base = at_time(rocket).cg
+    if not cg.sigma and not text.strip().startswith(("+", "-")) and 0.1 * length <= cg.nominal <= length:
+        # as analyze's --cg 190 reads, a balance point measured 190 mm from the nose: here a shift of the CG
+        hint = (f"; --cg shifts the computed CG, {shown(base)} {u}: a balance point measured at {shown(cg.nominal)} "
+                f'{u} is --cg "{units.to(cg.nominal - base, u):+.4g} {u}"')
     # a shift with no spread is one CG, no ± 3σ reach
     reach = f", ± 3σ reaches from {shown(lo)} to {shown(hi)} {u}," if cg.sigma > 0 else " is"
     raise InputError("", "--cg", f"{text!r}: the launch CG, {shown(centre)} {u}{reach} outside this {shown(length)} "
