@@ -51,3 +51,15 @@ def test_a_cg_read_as_analyzes_balance_point_is_refused_with_the_shift_it_means(
             in err), err
     code, _, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--cg", "+190 mm")
     assert code == 2 and "a balance point" not in err   # (a signed one is a shift as typed)
+
+
+def test_a_slip_of_a_table_name_in_a_staged_design_is_named_as_the_table_it_almost_is():
+    """two_stage.toml, 'stages[0].fins[0].span' (or 'lauch.wind') was told to write 'stage[0].stages[0].fins[0].span',
+    a path that is further off; a part's table outside the stages still points into the first stage."""
+    path = EXAMPLES / "two_stage.toml"
+    data = tomllib.loads(path.read_text())
+    for typed, meant in (("stages[0].fins[0].span", "stage[0].fins[0].span"), ("lauch.wind", "launch.wind"),
+                         ("fins[0].span", "stage[0].fins[0].span: the first [[stage]], the top")):
+        with pytest.raises(InputError) as caught:
+            vary.parse(f"{typed}=30,40", data, str(path))
+        assert meant in str(caught.value) and "stage[0].stages" not in str(caught.value), str(caught.value)

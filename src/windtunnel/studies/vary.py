@@ -262,8 +262,10 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
             continue
         if key not in table:
             stages = data.get("stage") if table is data else None
-            hint = (f": a staged design's parts are in its stages (stage[0].{path}: the first [[stage]], the top)"
-                    if isinstance(stages, list) and stages else _near_table(table, data, steps, depth))
+            # a slip of a table's name first ("stages[0].fins[0].span" read "stage[0].stages[0]…" before)
+            hint = _near_table(table, data, steps, depth) or (
+                f": a staged design's parts are in its stages (stage[0].{path}: the first [[stage]], the top)"
+                if isinstance(stages, list) and stages else "")
             raise InputError(file, f"--vary {path}", f"the design has no {here} table{hint}")
         value = table[key]
         if index is None:
