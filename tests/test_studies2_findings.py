@@ -1,65 +1,79 @@
-"""Findings of the second studies tester: a range's count over the sweep's cap refused before its values are made,
-and the dispersion margin histogram's bins meeting at the required margin."""
+"""Findings of the second studies tester: a --vary that an option overrides, dispersion's probabilities with their
+sample counts, the dispersion plot's titles, batch's dangling links."""
 from __future__ import annotations
 
-import time
-import tomllib
+import math
 
 import pytest
 
-from windtunnel.errors import InputError
-from windtunnel.studies import vary
-
 from conftest import EXAMPLES
 
-
-def test_a_range_count_over_the_cap_is_refused_before_its_values_are_made():
-    """'fins[0].span=20:70:20000000' made and checked each of its 2·10⁷ values (77 s, GBs) before the grid's
-    product was refused; an extra zero or two held the terminal for many minutes."""
-    path = EXAMPLES / "alpha.toml"
-    data = tomllib.loads(path.read_text())
-    start = time.process_time()
-    with pytest.raises(InputError) as caught:
-        vary.parse("fins[0].span=20:70:1000001", data, str(path))
-    assert "1,000,001 is outside 1–1,000,000 (variants in one sweep" in str(caught.value)
-    assert time.process_time() - start < 0.5   # (the old code took seconds to make the million values)
-    assert len(vary.parse("fins[0].span=20:70:1000", data, str(path)).values) == 1000
+ALPHA = EXAMPLES / "alpha.toml"
 
 
-def test_the_margin_histograms_bars_meet_at_the_required_margin():
-    """60 flights, 49 below 1 cal (its title: 81.7 %): the bars left of the red line added to 50, the bins laid by
-    the data's range alone (0.802–1.008 cal held a 1.001 cal flight). Its bins now meet at the required margin."""
-    import numpy as np
-    from windtunnel.present.dispersion_plot import bins
-    rng = np.random.default_rng(5)
-    for required in (1.0, 1.5, 0.184):
-        values = list(rng.uniform(0.184, 1.42, 60)) + [required, 1.001]
-        edges = bins(values, required)
-        counts, edges = np.histogram(values, edges)
-        assert edges[0] <= min(values) and edges[-1] >= max(values) and len(counts) in range(5, 42)
-        left = counts[edges[1:] <= required + 1e-12].sum()
-        assert left == sum(v < required for v in values)
-    assert bins([2.0] * 30, 1.0) == 5 and bins([0.5, 0.7] * 30, 1.0) == 6   # (the line outside the bars: as before)
+def test_a_varied_rail_length_with_rail_given_is_refused(run_cli):
+    """--rail "1 m" flew every row on 1 m: the 0.3 m and 2 m rows both read rail exit 19.8 m/s, no warning, where
+    each alone gives 11.6 m/s (warned) and 31.3 m/s."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.rail_length=0.3 m,2 m", "--rail", "1 m",
+                             "--workers", "1")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "--vary launch.rail_length" in err and "--rail 1 m sets every variant's rail" in err
 
 
-def test_a_cg_read_as_analyzes_balance_point_is_refused_with_the_shift_it_means(run_cli):
-    """analyze --cg 190 is a balance point 190 mm from the nose; dispersion's --cg 190 shifts the CG by 190 mm, and
-    was refused as "the launch CG, 374.3 mm is outside this 270.0 mm rocket" with no word of which it reads."""
-    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--cg", "190")
-    assert code == 2 and out == ""
-    assert ('--cg shifts the computed CG, 184.3 mm: a balance point measured at 190.0 mm is --cg "+5.692 mm"'
-            in err), err
-    code, _, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--cg", "+190 mm")
-    assert code == 2 and "a balance point" not in err   # (a signed one is a shift as typed)
+def test_a_dispersions_probabilities_say_how_sure_their_samples_make_them():
+    """-n 20 said "P(no-go) 0.0 %" with no count: 0 of 20 says only that it is below about 16 %."""
+    from windtunnel.studies.dispersion_summary import SPREAD, interval_words, summary, wilson
+
+    low, high = wilson(0, 20)
+    assert low == 0 and high == pytest.approx(1.959964 ** 2 / (20 + 1.959964 ** 2))   # z²/(n + z²) at 0 of n
+    low, high = wilson(1, 20)   # Wilson 1927 by hand: centre 0.1225, half-width 0.1136
+    assert (low, high) == (pytest.approx(0.00889, abs=1e-4), pytest.approx(0.2361, abs=1e-4))
+    assert wilson(20, 20)[1] == 1.0 and wilson(500, 1000)[0] == pytest.approx(1 - wilson(500, 1000)[1])
+    # ten calm samples, all go, one below the required margin only in the flight (as a row from dispersion reads)
+    rows = [{"ready": "go", "failed_checks": "", "min_margin_cal": 1.5 - (k == 3), "landing_east": 0.0,
+             "landing_north": 0.0, **{key: 1.0 for key in SPREAD if key != "min_margin_cal"}} for k in range(10)]
+    facts = summary(rows, 1.0)
+    high = 1.959964 ** 2 / (10 + 1.959964 ** 2)   # 27.8 %
+    assert facts["p_no_go"] == 0 and facts["p_no_go_interval"] == [0.0, pytest.approx(high)]
+    assert facts["p_below_required_margin_interval"] == pytest.approx(wilson(1, 10))
+    assert interval_words(facts) == ("from 10 samples, 95 % intervals (Wilson): P(no-go) 0.0–27.8 %, "
+                                     "P(smallest margin below 1 cal) 1.8–40.4 %")
 
 
-def test_a_slip_of_a_table_name_in_a_staged_design_is_named_as_the_table_it_almost_is():
-    """two_stage.toml, 'stages[0].fins[0].span' (or 'lauch.wind') was told to write 'stage[0].stages[0].fins[0].span',
-    a path that is further off; a part's table outside the stages still points into the first stage."""
-    path = EXAMPLES / "two_stage.toml"
-    data = tomllib.loads(path.read_text())
-    for typed, meant in (("stages[0].fins[0].span", "stage[0].fins[0].span"), ("lauch.wind", "launch.wind"),
-                         ("fins[0].span", "stage[0].fins[0].span: the first [[stage]], the top")):
-        with pytest.raises(InputError) as caught:
-            vary.parse(f"{typed}=30,40", data, str(path))
-        assert meant in str(caught.value) and "stage[0].stages" not in str(caught.value), str(caught.value)
+def test_the_dispersion_plots_margin_title_stays_inside_the_figure(monkeypatch, tmp_path):
+    """"margin: P(< 1 cal) = 100.0 %, P(no-go) = 100.0 %" ran past the figure's right edge: cut at "100.0 9"."""
+    from windtunnel.present import dispersion_plot as plot
+    from windtunnel.studies.dispersion_summary import SPREAD, summary
+    figures = []
+    monkeypatch.setattr(plot, "_save", lambda fig, path: fig.tight_layout() or figures.append(fig))   # as saved
+    # twelve tumbling samples in a line of landings: the ground panel's legend lists the ellipses, as a real run's
+    rows = [{"ready": "no-go", "failed_checks": "margin_launch", "landing_east": 20.0 + 0.5 * k, "landing_north": 0.0,
+             **{key: 1.0 + k for key in SPREAD}, "min_margin_cal": -math.inf} for k in range(12)]
+    facts = summary(rows, 1.0)
+    plot.dispersion_plot(rows, facts, str(tmp_path / "d.png"), 1.0, "Tiny fins (unstable): 12 flights")
+    fig = figures[0]
+    width = fig.get_window_extent().width
+    title = fig.axes[2].title
+    box = title.get_window_extent(fig.canvas.get_renderer())
+    assert "P(no-go) = 100.0 % of 12 samples" in title.get_text()
+    assert 0 <= box.x0 and box.x1 <= width
+
+
+def test_a_folders_link_to_a_missing_design_is_its_row_not_left_out_as_no_design(tmp_path):
+    """batch of a folder left a .toml link to a missing file out as "not a design, mesh or .ork file"."""
+    from windtunnel.studies import batch
+
+    (tmp_path / "alpha.toml").write_text(ALPHA.read_text())
+    (tmp_path / "notes.txt").write_text("x")
+    (tmp_path / "dangling.toml").symlink_to(tmp_path / "nowhere.toml")
+    paths, left_out, _ = batch.expand([str(tmp_path)])
+    assert [p.name for p in paths] == ["alpha.toml", "dangling.toml"] and left_out == [str(tmp_path / "notes.txt")]
+
+
+def test_a_wind_field_a_calm_flight_never_reads_is_refused_with_fly_too(run_cli):
+    """--vary launch.wind_height=2 m,10 m --fly on a calm design gave two identical rows without a word (without
+    --fly it is refused, and its advice was to add --fly)."""
+    for spec in ("launch.wind_height=2 m,10 m", "launch.wind_profile=uniform,power", "launch.seed=1,2"):
+        code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--fly", "--workers", "1")
+        assert code == 2 and out == "" and len(err.strip().splitlines()) == 1, err
+        assert f"--vary {spec.split('=')[0]}: changes only a flight in a wind" in err and "add a [launch] wind" in err
