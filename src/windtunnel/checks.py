@@ -750,9 +750,14 @@ def _at_gust(a, flight, rail) -> dict | None:
     JSON's ``gust`` object (docs/json.md). None in a steady wind or without a rail exit or an envelope."""
     from .gust import stated_gust
     rail = rail or flight.rail_exit
+    found = stated_gust(flight, rail.speed) if rail is not None and a.envelope is not None else None
+    return _gust_margin(a, found, rail)
+
+
+def _gust_margin(a, found, rail) -> dict | None:
+    """``_at_gust``'s dict of the stated gust ``found`` (gust.Gust, None: none) met at the rail exit ``rail``."""
     env = a.envelope
-    found = stated_gust(flight, rail.speed) if rail is not None and env is not None else None
-    if found is None:
+    if found is None or rail is None or env is None:
         return None
     if env.rail_speed != rail.speed:   # (fly's analysis: the envelope at its rail exit, as analyze's assess makes it)
         env = with_rail_exit(env, rail.cg, rail.speed, None, at_mach(env.model, a.rocket, rail.mach))
@@ -1087,10 +1092,17 @@ def staged_wind_check(a, staged, rail) -> Check:
     governs. A middle configuration of a
     three-stage stack is checked statically only (``with_configurations``)."""
     from .analysis import analyze
+    from .gust import staged_gust
     dyn = staged.flight.dynamics
-    wind = f"{dyn.wind['speed']:.3g} m/s of wind"
+    wind = air = f"{dyn.wind['speed']:.3g} m/s of wind"
+    if dyn.wind.get("seed") is not None:   # (a turbulent wind's: Wind.to_dict)
+        wind += f" (gust seed {dyn.wind['seed']}, one possible flight)"
+    # in turbulence the stack too is judged at the stated gust at the rail's top (a single stage's rule, _at_gust):
+    # its seeded flight alone read GO where the gust took it past its α limit (two_stage in 6 m/s, 45 %)
+    gust = _gust_margin(a, staged_gust(staged, rail.speed) if rail is not None else None, rail)
     if dyn.tumbled:
-        return _tumbles(a, f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}")
+        return _tumbles(a, f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}" + (
+            "" if gust is None else " " + _gust_words(gust)), gust)
     upper = analyze(staged.last, mach=a.mach)
     boost_phase = staged.phases[0]
     since = boost_phase.rail_exit_time if rail is not None and boost_phase.rail_exit_time is not None else 0.0
@@ -1102,9 +1114,17 @@ def staged_wind_check(a, staged, rail) -> Check:
             f"{_cal(coast[1])} at α {math.degrees(coast[0]):.1f}° (Mach {coast_mach:.2f}, "
             f"{'at its start' if coast_time < 0.005 else f'{coast_time:.2f} s into its own flight'}), the least "
             f"'{staged.flight_stage or staged.flight_name}' has after it.")
-    which = "the stack's margin in its boost" if _ordered(boost[1]) <= _ordered(coast[1]) else \
-        "the margin after separation"
-    return _in_wind_check(a, min(boost[1], coast[1]), text, wind, which=which)
+    stack_first = _ordered(boost[1]) <= _ordered(coast[1])
+    which = "the stack's margin in its boost" if stack_first else "the margin after separation"
+    m = min(boost[1], coast[1])
+    if gust is None:
+        return _in_wind_check(a, m, text, air, which=which)
+    alpha, mach = (boost[0], boost_phase.alpha_max_mach) if stack_first else (coast[0], coast_mach)
+    gust["flight"] = {"seed": dyn.wind["seed"], "alpha_deg": math.degrees(alpha), "mach": mach, "margin_cal": m}
+    if _ordered(gust["margin_cal"]) <= _ordered(m):
+        which = "the stated gust's margin"
+    return _in_wind_check(a, min(m, gust["margin_cal"], key=_ordered), f"{_gust_words(gust)} {text}", air, gust,
+                          fail=gust["status"] == "fail", which=which)
 
 
 def _envelope_check(env, rail) -> Check:

@@ -45,10 +45,26 @@ def stated_gust(flight, rail_speed: float) -> Gust | None:
     """The stated gust of the wind a rigid ``flight`` flew in, at the height it left its rail at (its own samples:
     the rail's travel along its direction), met at the rail-exit speed ``rail_speed`` (m/s); None in a steady wind
     (its flight is the one flight it flies) or still air."""
-    wind = flight.wind
-    if wind is None or wind.speed <= 0 or wind.turbulence <= 0 or flight.rail_exit is None or not rail_speed > 0:
+    if flight.rail_exit is None:
         return None
-    height = float(np.interp(flight.rail_exit.time, flight.t, flight.z))
+    return gust_at(flight.wind, float(np.interp(flight.rail_exit.time, flight.t, flight.z)), rail_speed)
+
+
+def staged_gust(staged, rail_speed: float) -> Gust | None:
+    """``stated_gust`` of a staged flight (flight/staging.py): the stack's, at the height its first phase left the
+    rail at (its track's samples, on the time since launch), in the wind the stages flew; None as there."""
+    phase = staged.phases[0] if staged.phases else None
+    if phase is None or phase.track is None or phase.rail_exit_time is None:
+        return None
+    return gust_at(staged.flight.wind, float(np.interp(phase.rail_exit_time, phase.track.t, phase.track.z)),
+                   rail_speed)
+
+
+def gust_at(wind, height: float, rail_speed: float) -> Gust | None:
+    """The stated gust of ``wind`` at ``height`` m above the pad, met at the rail-exit speed ``rail_speed``; None in
+    a steady wind or still air."""
+    if wind is None or wind.speed <= 0 or wind.turbulence <= 0 or not rail_speed > 0:
+        return None
     sigmas = GUST_SIGMAS * wind.turbulence * wind.speed
     mean = wind.mean_speed(height)
     speed = mean + sigmas
