@@ -37,3 +37,42 @@ def test_a_staged_design_in_turbulence_is_judged_at_the_stated_gust_too(run_cli)
                                                            if "margin in the wind" in line)
     assert "At the stated gust, not one sample" in out
 
+
+
+def _met(w: float, v: float, lean: float) -> float:
+    """deg between a rail along r (its ``lean`` = r·e along the wind) left at v and the air met, v r − w e."""
+    return math.degrees(math.acos((v - w * lean) / math.sqrt(v * v + w * w - 2 * v * w * lean)))
+
+
+def test_the_stated_gust_off_a_leaning_rail_meets_it_at_the_rail_s_own_angle():
+    """Off a plumb rail a gust W meets a rocket leaving at V as a crosswind, atan(W/V); leaning 20° downwind the
+    air comes more across its axis, leaning into the wind less (the seeded flights: 20.4° and 16.5°)."""
+    from windtunnel.gust import gust_at
+    wind, lean = Wind(speed=7.1, turbulence=0.3), math.sin(math.radians(20))
+    plumb = gust_at(wind, 0.874, 19.8)
+    assert math.degrees(plumb.alpha) == pytest.approx(math.degrees(math.atan2(plumb.speed, 19.8)))
+    for sign in (1, -1):
+        found = gust_at(wind, 0.874, 19.8, sign * lean)
+        assert found.speed == plumb.speed
+        assert math.degrees(found.alpha) == pytest.approx(_met(found.speed, 19.8, sign * lean))
+    assert gust_at(wind, 0.874, 19.8, lean).alpha > plumb.alpha > gust_at(wind, 0.874, 19.8, -lean).alpha
+
+
+def test_a_rail_leaning_downwind_is_judged_at_the_larger_angle_its_gust_meets(run_cli, tmp_path):
+    """alpha.toml off a 20° rail leaning downwind (bearing 90 in a wind from 270), 7.1 m/s at 30 %: the stated gust,
+    9.3 m/s at the rail's top, was met at 25.1° (1.01 cal, GO) as off a plumb rail; along the leaning rail it meets
+    the air at 27.6°, past the 25.5° α limit: 0.94 cal, NO-GO."""
+    design = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8").replace(
+        "[recovery]", '[launch]\nrail_angle = 20\nrail_bearing = 90\nwind = "7.1 m/s"\nturbulence = "30%"\n\n'
+                      "[recovery]")
+    path = tmp_path / "leaning.toml"
+    path.write_text(design, encoding="utf-8")
+    code, out, err = run_cli("analyze", path, "--json")
+    doc = json.loads(out)
+    check = _check(doc, "margin_in_wind")
+    gust = check["gust"]
+    assert gust["alpha_deg"] == pytest.approx(_met(gust["speed"], gust["rail_speed"], math.sin(math.radians(20))),
+                                              abs=0.05)
+    assert gust["alpha_deg"] > doc["envelope"]["alpha_limit_deg"] > math.degrees(math.atan2(gust["speed"],
+                                                                                            gust["rail_speed"]))
+    assert gust["margin_cal"] < 1.0 and check["status"] == "fail" and doc["ready"] == "no-go", check
