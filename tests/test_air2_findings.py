@@ -76,3 +76,11 @@ def test_a_rail_leaning_downwind_is_judged_at_the_larger_angle_its_gust_meets(ru
     assert gust["alpha_deg"] > doc["envelope"]["alpha_limit_deg"] > math.degrees(math.atan2(gust["speed"],
                                                                                             gust["rail_speed"]))
     assert gust["margin_cal"] < 1.0 and check["status"] == "fail" and doc["ready"] == "no-go", check
+
+
+def test_a_turbulence_past_the_range_says_to_judge_its_gust_as_the_wind(run_cli):
+    """A forecast's "10 gusting 25 mph" is 75 % (25 = 10 (1 + 2I)): refused as past 50 %, with no word of the gust
+    nothing at 50 % reaches (10 mph's 20). The refusal names it, 4.47 m/s · 2.5 = 11.2 m/s, to give as the wind."""
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "10 mph", "--turbulence", "75%")
+    assert code == 2 and "Traceback" not in err and err.count("\n") == 1, err
+    assert "75 % is outside 0–50 %" in err and "give the gust itself as the wind (11.2 m/s here)" in err, err

@@ -1655,5 +1655,16 @@ def turbulence_fraction(raw, file: str, field: str, wind: float | None = None) -
                                       f"{100 * r.low:g}–{100 * r.high:g} % ({r.what}): write \"{value:g}%\" for "
                                       f"{value:g} percent")
     if percent and math.isfinite(value) and not r.low <= value <= r.high:   # in the percent it was written in
-        raise InputError(file, field, f"{100 * value:g} % is outside {100 * r.low:g}–{100 * r.high:g} % ({r.what})")
+        raise InputError(file, field, f"{100 * value:g} % is outside {100 * r.low:g}–{100 * r.high:g} % ({r.what})"
+                         + (_gust_past(value, wind) if value > r.high else ""))
     return r.check(value, file, field)
+
+
+def _gust_past(fraction: float, wind: float | None) -> str:
+    """The words after a turbulence refused past the range: a forecast's "10 gusting 25 mph" is 75 %, whose gust
+    (the mean plus GUST_SIGMAS σ, launch_rules) nothing at the highest taken reaches; it is judged as a wind itself."""
+    from ..launch_rules import GUST_SIGMAS
+    high = limits.RANGES["turbulence"].high
+    here = f" ({wind * (1 + GUST_SIGMAS * fraction):.3g} m/s here)" if wind else ""
+    return (f"; a gust over {1 + GUST_SIGMAS * high:g} times the mean wind (the mean plus {GUST_SIGMAS:g} σ at "
+            f"{100 * high:g} %) is judged as a wind: give the gust itself as the wind{here}")
