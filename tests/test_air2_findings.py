@@ -84,3 +84,16 @@ def test_a_turbulence_past_the_range_says_to_judge_its_gust_as_the_wind(run_cli)
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "10 mph", "--turbulence", "75%")
     assert code == 2 and "Traceback" not in err and err.count("\n") == 1, err
     assert "75 % is outside 0–50 %" in err and "give the gust itself as the wind (11.2 m/s here)" in err, err
+
+
+def test_the_report_s_flight_line_says_it_is_one_draw_of_the_gusts():
+    """report --wind "5 m/s" --turbulence 20 % read "Flight with drag (rigid; in 5 m/s of wind, …): apogee 365 m", the
+    apogee and landing of seed 1's gusts, said nowhere on that line."""
+    import windtunnel
+    from windtunnel.present.report_summary import _flight_facts
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    checked = windtunnel.assess(rocket, launch=windtunnel.Launch(wind=Wind(speed=5.0, turbulence=0.2, seed=3)))
+    facts = checked.extras["flight_facts"]
+    assert facts["turbulence"] == pytest.approx(0.2) and facts["gust_seed"] == 3
+    line = next(text for text in _flight_facts(checked) if text.startswith("Flight with drag"))
+    assert "in 5 m/s of wind with 20 % turbulence, one possible flight (gust seed 3)" in line, line

@@ -558,7 +558,16 @@ def _facts(flight, offset: float = 0.0, staged: bool = False, angle: float = 0.0
             "main_deployment_altitude": flight.main_deployment.altitude if flight.main_deployment else None,
             "drogue_descent_rate": flight.drogue_rate,
             "landing_time": flight.landing.time + offset, "method": "staged " + flight.method if staged else
-            flight.method, "wind_speed": _wind_of(flight), "rail_angle_deg": math.degrees(angle)}
+            flight.method, "wind_speed": _wind_of(flight), "rail_angle_deg": math.degrees(angle),
+            **_gusts_of(flight)}
+
+
+def _gusts_of(flight) -> dict:
+    """``turbulence`` (σ/U, 0: a steady wind or still air) and ``gust_seed`` (None: no gusts) a flight flew in: its
+    apogee and landing are then one draw of the gusts, which the report's page 1 says."""
+    wind = flight.dynamics.wind if flight.dynamics is not None else None
+    turbulence = float(wind["turbulence"]) if wind else 0.0
+    return {"turbulence": turbulence, "gust_seed": wind.get("seed") if wind and turbulence > 0 else None}
 
 
 def _wind_of(flight) -> float:

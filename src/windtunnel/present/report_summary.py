@@ -415,6 +415,8 @@ def _flight_facts(a: Analysis) -> list[str]:
         top = f["apogee_altitude"]
         from .summary import site_words
         wind = f"in {f['wind_speed']:.3g} m/s of wind" if f.get("wind_speed") else "no wind"
+        if f.get("turbulence") and f.get("gust_seed") is not None:   # (one draw of the gusts, as fly says it)
+            wind += f" with {100 * f['turbulence']:.3g} % turbulence, one possible flight (gust seed {f['gust_seed']})"
         if f.get("rail_angle_deg"):   # the launcher's tilt it was flown off (a plumb one is analyze's default)
             wind += f", launcher at {f['rail_angle_deg']:.0f}°"
         # its method as fly's column names it, "with drag (memo)": never to be read as its "memo hand method, no
