@@ -1,7 +1,9 @@
-"""The air, second round: a staged design in turbulence judged at the stated gust, as a single stage is."""
+"""The air, second round: the stated gust judged for a staged design and along a leaning rail; a gust past the
+turbulence range, the report's one draw of the gusts, and a dispersion wind truncated at 0 said."""
 import json
 import math
 
+import numpy as np
 import pytest
 
 from conftest import EXAMPLES
@@ -97,3 +99,18 @@ def test_the_report_s_flight_line_says_it_is_one_draw_of_the_gusts():
     assert facts["turbulence"] == pytest.approx(0.2) and facts["gust_seed"] == 3
     line = next(text for text in _flight_facts(checked) if text.startswith("Flight with drag"))
     assert "in 5 m/s of wind with 20 % turbulence, one possible flight (gust seed 3)" in line, line
+
+
+def test_a_dispersion_wind_reaching_below_0_says_the_winds_it_flew():
+    """--wind "2±5" printed "wind 2 ± 5 m/s" as a normal; its draws below 0 are drawn again, so the winds flown average
+    4.8 m/s (its median landing 659 m where 2 m/s lands about 330 m). The summary now says so, from the same law the
+    draws follow; a spread that barely reaches 0 ("4±2") reads as before."""
+    from windtunnel.studies.dispersion import Uncertainties, draw
+    from windtunnel.studies.dispersion_summary import _normal
+    from windtunnel.studies.uncertain import Normal
+    wide = Normal(2.0, 5.0)
+    flown = np.mean([draw(Uncertainties(wind=wide), 1, i)["wind_speed"] for i in range(4000)])
+    said = _normal(wide, "wind")
+    assert said.startswith("2 ± 5 m/s (truncated at 0: the 34 % below drawn again"), said
+    assert f"average {flown:.2g} m/s" in said, (said, flown)
+    assert _normal(Normal(4.0, 2.0), "wind") == "4 ± 2 m/s"

@@ -371,7 +371,8 @@ def test_a_bare_spread_is_read_as_a_bare_number_is_said_or_asked(run_cli, write_
     code, out, err = run_cli("dispersion", inches, "-n", "1", "--workers", "1", "--wind", "4 mph", "--cg", "±0.01")
     assert code == 0 and "cg ±0.01 in → +0 ± 0.254 mm" in out, out + err
     code, out, err = run_cli("dispersion", ALPHA, "-n", "1", "--workers", "1", "--wind", "3±2", "--cg", "±1")
-    assert code == 0 and "wind 3 ± 2 m/s, cg +0 ± 1 mm" in out, out + err
+    # (3 ± 2 reaches below 0: the winds flown are said, dispersion_summary._truncated)
+    assert code == 0 and "wind 3 ± 2 m/s (truncated at 0: " in out and "m/s), cg +0 ± 1 mm" in out, out + err
 
 
 def test_a_spread_angle_is_printed_to_its_spreads_decimals():

@@ -254,9 +254,24 @@ def _normal(n, key: str) -> str:
     if key == "cg":
         return f"{1e3 * n.nominal:+.3g} ± {1e3 * n.sigma:.3g} mm"
     if key == "wind":
-        return f"{n.nominal:.3g} ± {n.sigma:.3g} m/s"
+        return f"{n.nominal:.3g} ± {n.sigma:.3g} m/s" + _truncated(n)
     # the mean to the spread's decimals (4.7±0.5 read "5 ± 0.5°"); a bearing: 359.8 ± 1 reads 0, not 360
     sigma = f"{n.sigma:.3g}" if "e" not in f"{n.sigma:.3g}" else f"{n.sigma:.6f}".rstrip("0")
     places = len(sigma.partition(".")[2])
     mean = round(n.nominal, places) % 360.0 if key == "wind_from" else n.nominal
     return f"{mean:.{places}f} ± {sigma}°"
+
+
+TRUNCATED_SAID = 0.05   # the winds flown averaging this much (of the mean given) above it: the truncation is said
+
+
+def _truncated(n) -> str:
+    """Where a wind's normal reaches below 0 (dispersion.draw draws such a draw again), the winds flown: a normal
+    truncated at 0, whose mean is μ + σ φ(a)/(1 − Φ(a)), a = −μ/σ (Johnson, Kotz & Balakrishnan 1994, ch. 13
+    §10.1): "2 ± 5" flew 4.8 m/s on average, its median landing 659 m off where a 2 m/s wind lands 330 m off."""
+    a = -n.nominal / n.sigma
+    below = 0.5 * (1.0 + math.erf(a / math.sqrt(2.0)))
+    mean = n.nominal + n.sigma * math.exp(-0.5 * a * a) / math.sqrt(2.0 * math.pi) / (1.0 - below)
+    if not mean - n.nominal > TRUNCATED_SAID * n.nominal:
+        return ""
+    return f" (truncated at 0: the {100 * below:.0f} % below drawn again, the winds flown average {mean:.2g} m/s)"
