@@ -114,3 +114,9 @@ def test_a_dispersion_wind_reaching_below_0_says_the_winds_it_flew():
     assert said.startswith("2 ± 5 m/s (truncated at 0: the 34 % below drawn again"), said
     assert f"average {flown:.2g} m/s" in said, (said, flown)
     assert _normal(Normal(4.0, 2.0), "wind") == "4 ± 2 m/s"
+
+
+def test_a_tilt_given_in_radians_is_shown_to_the_digits_it_has(run_cli):
+    """--angle "0.17 rad" printed "rail 1.00 m at 9.74028° from vertical": six digits of a conversion."""
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--angle", "0.17 rad")
+    assert code == 0 and "rail 1.00 m at 9.74° from vertical" in out, out

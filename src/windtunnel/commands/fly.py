@@ -845,7 +845,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
              f"  motor {m.manufacturer} {m.designation} ({m.certified_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {motor_delays_text(m)})",
              *([f"  {printable(rocket.configuration_words, 400)}"] if rocket.configuration_words else []),
-             f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; site "
+             f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):.3g}° from vertical; site "
              f"{atm.site_altitude:.0f} m, {atm.state(0.0).temperature - 273.15:.1f} °C; "
              + _drag_text(drag, rocket) + f"; method {f.method}",
              f"  {_air(launch, f.method)}"

@@ -298,7 +298,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
     f, t0 = staged.flight, staged.offset
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
              *([f"  {printable(stack.configuration_words, 400)}"] if stack.configuration_words else []),
-             f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; "
+             f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):.3g}° from vertical; "
              f"{launch.wind.describe()}; {drag_text(cds)}; method rigid", ""]
     from ..flight.lighting import lighting
     from ..flight.vehicle import rail_unguided
