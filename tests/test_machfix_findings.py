@@ -34,7 +34,8 @@ def test_a_stubby_fin_s_margin_past_mach_1_is_not_covered_and_its_lift_is_linear
     assert "margin_max_mach" not in checks
     assert checks["coverage"]["status"] == "fail"
     assert "β·AR = 0.77, below the 1 the supersonic fin lift covers" in checks["coverage"]["message"]
-    assert data["verdict"] == "incomplete"
+    # (−1.31 cal at launch: unstable whatever its margin in flight, test_stage_mach_findings.py)
+    assert data["verdict"] == "unstable" and data["launch"]["margin_cal"] < 0 and data["ready"] == "no-go"
 
 
 def test_fins_whose_image_tip_cone_stays_off_their_tip_keep_their_margin(tmp_path, run_cli):

@@ -159,7 +159,9 @@ def test_fins_outside_the_cp_method_make_the_flight_margin_incomplete(supersonic
     strakes = dataclasses.replace(supersonic.fins[0], planform=((0.0, 0.0), (0.3, 0.0), (0.3, 0.01), (0.0, 0.01)))
     r = dataclasses.replace(supersonic, fins=(strakes,))
     a = add_max_mach(windtunnel.analyze(r), 1.0)
-    assert a.verdict == "incomplete" and "aspect ratio" in a.reason and a.extras["max_mach"] is None
+    # (1 cm strakes leave it unstable at launch: unstable whatever its margin in flight, which is not assessed)
+    assert a.launch_margin.calibers < 0 and a.verdict == "unstable"
+    assert "aspect ratio" in a.reason and a.extras["max_mach"] is None and a.extras["not_assessed_in_flight"]
     f = fly(r)
     assert f.at_max_mach is None and any("no margin at max Mach" in w for w in f.warnings)
     assert report.write(a, tmp_path / "strakes.pdf") == 5       # the report says so rather than fail

@@ -253,8 +253,10 @@ def margin_bands(t: stability.Thresholds) -> dict:
 # Extras that are human text (the terminal's lines) stay out of the data; the flight points are named as in
 # ``fly`` (``at_max_mach``: the margin there; ``max_mach`` is the peak Mach number itself).
 # the terminal's lines; a flight object; the configuration the verdict is of (checks.with_configurations: the
-# reason and ``configurations`` say it)
-_NOT_IN_JSON = ("summary_lines", "openrocket_lines", "launch_notes", "staged_flight", "governing")
+# reason and ``configurations`` say it); why an unstable one's margin in flight is not assessed (its reason and the
+# coverage check say it: flight/max_mach.py)
+_NOT_IN_JSON = ("summary_lines", "openrocket_lines", "launch_notes", "staged_flight", "governing",
+                "not_assessed_in_flight")
 _EXTRA_KEYS = {"max_mach": "at_max_mach", "max_q": "at_max_q"}
 
 

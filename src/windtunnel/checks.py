@@ -290,9 +290,11 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         name, why, value, limit, _ = late_staging
         checks.append(Check(name, "fail", value, limit, None, None, "", f"{why[0].upper()}{why[1:]}."))
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
-    unassessed = analysis.verdict == "incomplete"
+    # (an unstable one keeps its verdict, its margin in flight not assessed: add_max_mach)
+    in_flight = analysis.extras.get("not_assessed_in_flight")
+    unassessed = analysis.verdict == "incomplete" or bool(in_flight)
     if unassessed:
-        checks.insert(0, Check("coverage", "fail", *_missing(rocket), None, None, "", analysis.reason))
+        checks.insert(0, Check("coverage", "fail", *_missing(rocket), None, None, "", in_flight or analysis.reason))
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
     # No motor, or one not flown (a mass only assumed: a mesh's CG measured, its weight not), nor its recovery timed:
     # what flies cannot be checked, so no go either.

@@ -263,8 +263,13 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
             lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")
-            return changed(analysis, verdict="incomplete", reason=(
-                f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."))
+            why = f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."
+            if analysis.verdict == "unstable":   # the verdict is the smallest margin's, and one not known cannot
+                # raise the smallest out of the unstable band: unstable whatever it is (a −0.79 cal rocket read
+                # INCOMPLETE); what is not assessed still keeps it from a go (checks.go_no_go's coverage)
+                analysis.extras["not_assessed_in_flight"] = why
+                return changed(analysis, reason=f"{analysis.reason} {why}")
+            return changed(analysis, verdict="incomplete", reason=why)
     analysis.extras["max_mach"] = fastest.to_dict()
     analysis.extras["max_q"] = hardest.to_dict()
     lu = rocket.length_unit
