@@ -72,7 +72,8 @@ def test_the_last_stage_is_judged_at_its_own_max_mach_too():
     analyse = configurations.static(0.3, 1.0, 3.0)
     configs = configurations.each(2, lambda k: load(TWO_STAGE, stage=k), analyse, full=full)
     fast = FlightPoint("max Mach", 1.8, 1.6, 540.0, 300.0, 2e5, 0.20, 0.1876, -0.5)
-    staged = SimpleNamespace(flight=SimpleNamespace(at_max_mach=fast, at_max_q=dataclasses.replace(fast, what="max q")))
+    staged = SimpleNamespace(flight=SimpleNamespace(at_max_mach=fast, at_max_q=dataclasses.replace(fast, what="max q")),
+                             offset=0.0)
     judged, _ = with_configurations(dataclasses.replace(full, extras={**full.extras, "staged_flight": staged}), configs)
     check = {c.name: c for c in judged.checks}["margin_stage_1"]
     assert check.status == "fail" and check.number == -0.5 \

@@ -2,6 +2,8 @@
 in flight is not covered; an upper stage's max-Mach time on its own motor's clock."""
 from __future__ import annotations
 
+import pytest
+
 from conftest import EXAMPLES, analyzed
 
 
@@ -44,3 +46,30 @@ def test_a_rocket_stable_at_launch_whose_margin_in_flight_is_not_covered_stays_i
     assert data["verdict"] == "incomplete" and data["ready"] == "incomplete"
     assert data["reason"].startswith("Cannot assess the margin in flight at Mach 1.18")
     assert checks["coverage"]["status"] == "fail"
+
+
+def test_the_last_upper_stage_s_max_mach_is_timed_since_launch():
+    """The report's upper-stage page said "Margin at max Mach (Mach 2.14, 2.03 s)" of a sustainer lit 2.24 s after
+    launch (ss_two_stage.toml): its own motor's clock, where every other staged time is since launch. The point's
+    time is now the flight's plus its start (``StagedFlight.offset``): here a stand-in point 1.80 s into a sustainer
+    burn that starts 1.86 s after launch is said at 3.66 s."""
+    import dataclasses
+    from types import SimpleNamespace
+
+    from windtunnel import configurations, load
+    from windtunnel.checks import with_configurations
+    from windtunnel.flight.max_mach import FlightPoint
+    from windtunnel.studies.assess import assess
+
+    design = EXAMPLES / "two_stage.toml"
+    full = assess(load(design))
+    configs = configurations.each(2, lambda k: load(design, stage=k), configurations.static(0.3, 1.0, 3.0), full=full)
+    fast = FlightPoint("max Mach", 1.8, 0.42, 140.0, 300.0, 1.2e4, 0.20, 0.2608, 2.6)
+    flight = SimpleNamespace(at_max_mach=fast, at_max_q=dataclasses.replace(fast, what="max q"))
+    staged = SimpleNamespace(flight=flight, offset=1.86)
+    _, judged = with_configurations(dataclasses.replace(full, extras={**full.extras, "staged_flight": staged}),
+                                    configs)
+    last = judged[-1][1]
+    assert last.extras["max_mach"]["time"] == pytest.approx(3.66)
+    lines = [line for line in last.extras["summary_lines"] if line.startswith("margin at max Mach")]
+    assert lines and lines[0].startswith("margin at max Mach and max q (Mach 0.42, 3.66 s): 2.60 cal"), lines

@@ -350,7 +350,7 @@ def with_configurations(analysis, configs):
         try:
             # (on a copy of its extras: add_max_mach attaches its points to the analysis it is given)
             extras = {**last.extras, "summary_lines": list(last.extras.get("summary_lines", []))}
-            last = add_max_mach(replace(last, extras=extras), flight=staged.flight)
+            last = add_max_mach(replace(last, extras=extras), flight=staged.flight, since=staged.offset)
             configs = [*configs[:-1], (name, last)]
         except ValueError:   # past the Mach range the methods cover: the static margins stand
             pass

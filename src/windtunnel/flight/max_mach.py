@@ -33,7 +33,7 @@ from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step,
 class FlightPoint:
     """One instant of a flight and the static margin there."""
     what: str                 # "max Mach" | "max q"
-    time: float               # s after ignition
+    time: float               # s after ignition (a staged flight's upper stage's: after launch, add_max_mach)
     mach: float
     speed: float              # m/s
     altitude: float           # above the site, m
@@ -235,20 +235,23 @@ def edge_bound_line(rocket: Rocket, point: FlightPoint, thresholds: Thresholds =
 
 
 def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = None, flight=None,
-                 vehicle: Vehicle | None = None, summary: bool = True):
+                 vehicle: Vehicle | None = None, summary: bool = True, since: float = 0.0):
     """The ``Analysis`` with the margins at max Mach and max q of its powered flight attached (extras
     "max_mach", "max_q" and summary lines), its verdict governed by the smallest of the launch, burnout,
     max-Mach and max-q margins. ValueError if the flight passes the Mach range the methods cover.
 
     ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
     points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``.
-    ``summary``: its summary lines too (a report's: a sweep's row reads none)."""
+    ``summary``: its summary lines too (a report's: a sweep's row reads none). ``since``: the time of ``flight``'s
+    start after launch, added to its points' times (a staged flight's last upper stage flies on its own motor's
+    clock: "Mach 2.14, 2.03 s" said of a sustainer lit 2.24 s after launch)."""
     rocket = analysis.rocket
     if rocket.motor is None:
         return analysis
     lines = analysis.extras.setdefault("summary_lines", []) if summary else []
     if flight is not None and flight.at_max_mach is not None:
-        fastest, hardest = flight.at_max_mach, flight.at_max_q
+        fastest, hardest = (FlightPoint(**{**vars(p), "time": p.time + since}) if since else p
+                            for p in (flight.at_max_mach, flight.at_max_q))
     else:
         vehicle = vehicle or vehicle_of(rocket)
         run = powered_flight(rocket, launch_in(rail_length, vehicle), vehicle=vehicle)
