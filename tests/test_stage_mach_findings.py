@@ -73,3 +73,16 @@ def test_the_last_upper_stage_s_max_mach_is_timed_since_launch():
     assert last.extras["max_mach"]["time"] == pytest.approx(3.66)
     lines = [line for line in last.extras["summary_lines"] if line.startswith("margin at max Mach")]
     assert lines and lines[0].startswith("margin at max Mach and max q (Mach 0.42, 3.66 s): 2.60 cal"), lines
+
+
+def test_a_staged_mach_sweep_says_it_is_the_full_stack_s(run_cli):
+    """analyze --mach-sweep of a staged design swept the stack alone (ss_two_stage.toml's K1100T stack flies to
+    Mach 1.19, its sustainer to 2.14) under a heading that did not say whose: it now names the full stack and the
+    upper stage's own sweep; one stage alone (--stage 1) is swept under the plain heading."""
+    design = EXAMPLES / "two_stage.toml"
+    code, out, err = run_cli("analyze", design, "--mach-sweep")
+    assert code == 0, err
+    assert ("CNα and CP against Mach, the full stack's (stages 1…K alone after separation: --stage K --mach-sweep) "
+            "(the fins'") in out
+    code, out, err = run_cli("analyze", design, "--stage", "1", "--mach-sweep")
+    assert code == 0 and "  CNα and CP against Mach (the fins' lift slope" in out and "full stack" not in out

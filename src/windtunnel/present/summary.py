@@ -229,7 +229,9 @@ def render_mach_sweep(a: Analysis, sweep, step: float = 0.1) -> str:
     lu = r.length_unit
     ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
     d = r.reference_diameter
-    lines = ["  CNα and CP against Mach (the fins' lift slope and CP by Mach; the body terms do not change)",
+    # a stack's own (its upper stages unlit), not the upper stage that flies on alone, often the faster: said
+    whose = ", the full stack's (stages 1…K alone after separation: --stage K --mach-sweep)" if r.upper_motors else ""
+    lines = [f"  CNα and CP against Mach{whose} (the fins' lift slope and CP by Mach; the body terms do not change)",
              f"  {'Mach':>6}{'CNα /rad':>10}{'CP':>12}{'launch':>10}{'burnout':>10}"]
     rows = np.round(np.arange(0.0, float(sweep.mach[-1]) + 1e-9, step), 2)
     cna = np.interp(rows, sweep.mach, sweep.cn_alpha)
