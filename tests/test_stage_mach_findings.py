@@ -86,3 +86,23 @@ def test_a_staged_mach_sweep_says_it_is_the_full_stack_s(run_cli):
             "(the fins'") in out
     code, out, err = run_cli("analyze", design, "--stage", "1", "--mach-sweep")
     assert code == 0 and "  CNα and CP against Mach (the fins' lift slope" in out and "full stack" not in out
+
+
+def test_a_measured_stack_cg_says_the_upper_stage_s_margin_is_its_parts(run_cli):
+    """--cg measures the stack's launch CG alone; each upper stage's margin stays its parts'. two_stage.toml at
+    --cg "292 mm", 21.1 mm aft of where its parts put the stack: margin_stage_1 passed at 1.78 cal with no word, on
+    parts the measurement shows off. Were the sustainer's own as far off (21.1 / 24.8 cal), it would be 0.92 cal:
+    now a warning that says so and how to measure it (--stage 1 --cg); a measured CG forward of the parts' still
+    passes, saying whose CG it is."""
+    design = EXAMPLES / "two_stage.toml"
+    _, checks = analyzed(run_cli, design, "--cg", "292 mm")
+    stage = checks["margin_stage_1"]
+    assert stage["status"] == "warn", stage["message"]
+    assert ("The stack balances 21.1 mm aft of where its parts put it (--cg), and this margin is its parts': were "
+            "those of stage 1 as far off, it would be 0.92 cal, below the 1 cal required: balance stage 1 alone, "
+            "ready to fly, and give it with --stage 1 --cg.") in stage["message"]
+    _, checks = analyzed(run_cli, design, "--cg", "250 mm")
+    stage = checks["margin_stage_1"]
+    assert stage["status"] == "pass" and "Its CG is its parts' (--cg measures the stack's alone)" in stage["message"]
+    _, checks = analyzed(run_cli, design)
+    assert checks["margin_stage_1"]["status"] == "pass" and "--cg" not in checks["margin_stage_1"]["message"]

@@ -356,7 +356,7 @@ def with_configurations(analysis, configs):
             pass
     t = analysis.thresholds
     added, worst, unassessed = [], None, None
-    for name, c in configs[1:]:
+    for k, (name, c) in zip(range(len(configs) - 1, 0, -1), configs[1:]):   # (configurations.each's order)
         # its motor's curve, as the stack's own (review): a file in kgf or with times out of order, naming the stage
         added += [_of_finding(f, f"{name[:1].upper()}{name[1:]}: {f.message}") for f in motor_curve(c.rocket)]
         check_name = "margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_")
@@ -373,9 +373,9 @@ def with_configurations(analysis, configs):
         what = ("nothing gives a restoring normal force" if not math.isfinite(m) else
                 f"the margin {where} is {cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required")
                 + (f" (the smallest; {', '.join(others)})" if others else ""))
-        added.append(_edge_bounded(c, Check(check_name, "pass" if ok else "fail", cal(m), f"≥ {t.stable:g} cal", m,
-                                            t.stable, "cal", _sentence(f"{name[:1].upper()}{name[1:]}: {what}")),
-                                   stage=True))
+        added.append(_on_parts(analysis, c, k, _edge_bounded(c, Check(
+            check_name, "pass" if ok else "fail", cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
+            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")), stage=True)))
         if worst is None or _ordered(m) < _ordered(worst[0]):
             worst = (m, name, where)
     # fin flutter where the flight is fastest: a sustainer's burn, not the stack's boost
@@ -395,6 +395,26 @@ def with_configurations(analysis, configs):
         ready = "incomplete"
     return (replace(analysis, checks=checks, ready="no-go" if failed else ready, verdict=word, reason=reason,
                     extras=extras), configs)
+
+
+def _on_parts(analysis, c, k: int, check: Check) -> Check:
+    """An upper configuration's margin ``check`` (stages 1…``k``, ``c`` its Analysis) where the stack's launch CG is
+    measured (--cg): its own CG is its parts', which --cg does not measure, so said; and where the stack balances
+    aft of where its parts put it by more than this margin's excess over the required one (in its own calibers), a
+    pass warns: were its own parts as far off, it would fail (two_stage.toml at --cg 292 mm: the parts' CG 21 mm
+    forward of it, the sustainer's 1.78 cal passed on those parts with no word: 0.92 were they as far off)."""
+    if not analysis.cg_given or analysis.predicted_cg is None or check.number is None:
+        return check
+    stages, unit, t = ("stage 1" if k == 1 else f"stages 1–{k}"), c.rocket.length_unit, analysis.thresholds
+    how = f"balance {stages} alone, ready to fly, and give it with --stage {k} --cg"
+    aft = analysis.launch.cg - analysis.predicted_cg   # > 0: the stack balances aft of its parts' CG
+    low = check.number - aft / c.rocket.reference_diameter
+    if check.status == "pass" and aft > 0 and not low >= t.stable:
+        return replace(check, status="warn", message=(
+            f"{check.message} The stack balances {units.to(aft, unit):.3g} {unit} aft of where its parts put it (--cg), "
+            f"and this margin is its parts': were those of {stages} as far off, it would be "
+            f"{stability.margin_text(low, t)} cal, below the {t.stable:g} cal required: {how}."))
+    return replace(check, message=f"{check.message} Its CG is its parts' (--cg measures the stack's alone): {how}.")
 
 
 def _with_upper_shells(checks: tuple, rocket, configs) -> tuple:
