@@ -399,7 +399,10 @@ def test_a_sustainers_solid_nose_fails_with_the_stacks_cg_measured(run_cli, writ
         data = analysed(run_cli, write_design(solid, "solid.toml"), *args)
         body, = checks(data, "body")
         assert body["status"] == "fail" and data["ready"] == "no-go", args
-        assert checks(data, "margin_stage_1")[0]["status"] == "pass"   # (as read solid)
+        stage, = checks(data, "margin_stage_1")   # (as read solid; with --cg the stack balancing aft of those
+        # parts' CG warns that the sustainer's, on the same parts, may fall short: test_stage_mach_findings.py)
+        assert stage["status"] == ("warn" if args else "pass"), args
+        assert ("The stack balances" in stage["message"]) == bool(args)
         assert ("; in stage 1 after separation" + (" (its CG the parts': --cg measures the stack's)" if args else "")
                 + " it lies 1.52 cal further aft at ignition (1.61 at burnout), its margin 0.37 cal, not 1.89") \
             in body["message"], args
