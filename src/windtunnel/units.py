@@ -20,6 +20,13 @@ def radian_end(stop: float) -> bool:
     return f"{abs(stop):.3g}" in {f"{c:.3g}" for c in (math.pi / 2, math.pi, 2 * math.pi)}
 
 
+def bare_radians(bare: float, upto: float) -> bool:
+    """Whether one angle typed bare in degrees reads as radians: a fraction, not a whole number, in (0, ``upto``]
+    (``upto``: π/2 for a release angle, 2π for a fin roll): no pivot is released, no fin set rolled, by a
+    fraction of a degree or two, while π/12 = 0.2618 and π/2 = 1.5708 are the radians of the memo's 15° and 90°."""
+    return 0 < round(abs(bare), 3) <= round(upto, 3) and bare != round(bare)   # (1.5708 typed for π/2)
+
+
 def reads_as_radians(start: float, stop: float, step: float) -> bool:
     """Whether an angle range given in degrees may read as radians, to warn of: its end is one (``radian_end``), or
     the whole range lies within 2π on a step under 0.1 (few degree grids are so fine; a 0–0.5° cant study is)."""

@@ -53,6 +53,30 @@ class Degrees(_WithUnit):
     name, kind, unit = "degrees", "angle", "deg"
 
 
+class AngleNotRadians(Degrees):
+    """As ``Degrees``; a bare fraction that reads as radians (``units.bare_radians``) said on stderr, as ``Tilt``
+    does: --high 1.5708 gave "high-α CP (displaced 1.5708°)", the Barrowman CP, without a word."""
+
+    def __init__(self, *args, upto: float = math.pi / 2, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.upto = upto
+
+    def convert(self, value, param, ctx):
+        angle = super().convert(value, param, ctx)
+        if isinstance(value, str):
+            try:
+                bare = float(value.strip())
+            except ValueError:   # (it had a unit: said what it is)
+                return angle
+            if units.bare_radians(bare, self.upto):
+                # as typed: demo's --from is the parameter ``start``
+                name = next((o for o in getattr(param, "opts", ()) if o.startswith("--")), "the angle")
+                click.echo(f"windtunnel: warning: {name} {bare:g} reads as radians ({bare:g} rad = "
+                           f"{math.degrees(bare):.4g}°), but {name} is in degrees: taken as {bare:g}°; give "
+                           f"{name} {math.degrees(bare):.3g} if that is meant (\"{bare:g} deg\" keeps it)", err=True)
+        return angle
+
+
 def radians_as_degrees(start: float, stop: float, step: float, option: str, typed: str) -> str | None:
     """A warning when an angle range typed in degrees reads as radians (``units.reads_as_radians``), else None."""
     if not units.reads_as_radians(start, stop, step):

@@ -6,7 +6,7 @@ import math
 
 import click
 
-from .common import (Degrees, Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
+from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
                      mach_option, needs_a_body, refused)
 from .pivot import coefficient_options, coefficients_from
 
@@ -18,7 +18,7 @@ from .pivot import coefficient_options, coefficients_from
 @click.option("--pivot", "pivots", multiple=True, metavar="X",
               help='A pivot position from the nose tip, e.g. "180 mm" (repeat for more tunnels) '
                    "[default: the memo's three: ahead of both CPs, at the low-α CP, behind both].")
-@click.option("--from", "start", type=Degrees(0.0, 90.0, min_open=True), default=15.0,
+@click.option("--from", "start", type=AngleNotRadians(0.0, 90.0, min_open=True), default=15.0,
               show_default=True, metavar="DEG", help="Displacement at release, degrees.")
 @click.option("--speed", type=Finite(0.1, 100.0), default=10.0, show_default=True,
               help="Airspeed, m/s.")

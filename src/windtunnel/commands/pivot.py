@@ -8,7 +8,7 @@ import click
 
 from .. import limits
 from . import analyze as analyze_command
-from .common import (Degrees, Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
+from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
                      mach_option, needs_a_body, radians_as_degrees, to_json)
 
 
@@ -36,7 +36,7 @@ def parse_alpha_range(text: str):
 
 def coefficient_options(f):
     """--cdc, --eta, --fin-cn90, --roll: the α model's coefficients (aero/alpha.py)."""
-    f = click.option("--roll", type=Degrees(), metavar="DEG",
+    f = click.option("--roll", type=AngleNotRadians(upto=2 * math.pi), metavar="DEG",
                      help="Fin roll angle of the whole curve, its small-α (Barrowman) and high-α terms alike, as the "
                           "side view draws it [default: the centre-of-lateral-area roll for the high-α terms, the "
                           "least stable for Barrowman's].")(f)
@@ -159,9 +159,9 @@ def document(exp, env, notes=()) -> dict:
               help="Angles of attack to sweep, degrees, from 0 (the released state each pivot starts from).")
 @click.option("--pivots", type=click.IntRange(min=2, max=100000), default=200, show_default=True,
               help="Number of pivot positions from the nose tip to the tail.")
-@click.option("--low", "low", type=Finite(0.0, 90.0, min_open=True), default=15.0, show_default=True,
+@click.option("--low", "low", type=AngleNotRadians(0.0, 90.0, min_open=True), default=15.0, show_default=True,
               metavar="DEG", help="Displacement for the low-α CP reading (the memo's ~15°).")
-@click.option("--high", "high", type=Finite(0.0, 90.0, min_open=True), default=90.0, show_default=True,
+@click.option("--high", "high", type=AngleNotRadians(0.0, 90.0, min_open=True), default=90.0, show_default=True,
               metavar="DEG", help="Displacement for the high-α CP reading (the memo's ~90°).")
 @mach_option(0.3, "Mach number for the fin lift slope and CP (0–3).")
 @click.option("--cg", "cg_text", metavar="X", help='Measured balance point from the nose tip, e.g. "221 mm" '
