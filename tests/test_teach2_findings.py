@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from windtunnel import units
@@ -22,13 +23,68 @@ def test_a_release_angle_or_roll_in_radians_is_said(run_cli, capsys):
     assert "--low 0.2618 reads as radians (0.2618 rad = 15°)" in err and "give --low 15 " in err, err
     assert "--high 1.5708 reads as radians (1.5708 rad = 90°)" in err and "give --high 90 " in err, err
     assert "--roll 0.785 reads as radians" in err and "give --roll 45 " in err, err
-    code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--low", "15°", "--high", "90", "--roll", "45",
-                             "--pivots", "20", "--alpha", "0:90:5")
-    assert code == 0 and "radians" not in err, err
-    from windtunnel.commands.demo import command
-    start = next(p for p in command.params if p.name == "start")
+    from windtunnel.commands import demo, pivot
+    start = next(p for p in demo.command.params if p.name == "start")
     assert start.type.convert("1.5708", start, None) == pytest.approx(1.5708)
     assert "--from 1.5708 reads as radians" in capsys.readouterr().err
+    options = {p.name: p for p in pivot.command.params}
+    for name, typed in (("low", "15°"), ("high", "90"), ("roll", "45"), ("roll", "0.785 deg")):
+        options[name].type.convert(typed, options[name], None)
+    assert "radians" not in capsys.readouterr().err
     assert [units.bare_radians(x, math.pi / 2) for x in (0.2618, 1.5708, 1.5, 15, 1, 2.5)] == \
         [True, True, True, False, False, False]
     assert [units.bare_radians(x, 2 * math.pi) for x in (0.785, 6.2832, 22.5, 45)] == [True, True, False, False]
+
+
+HAND = """
+name = "Hand check"
+units = {{ length = "mm", mass = "g" }}
+[[component]]
+kind = "nose"
+shape = "conical"
+length = 100
+diameter = 40
+material = "balsa"
+[[component]]
+kind = "body"
+length = 400
+diameter = 40
+thickness = 1
+material = "cardboard"
+[[fins]]
+kind = "trapezoidal"
+count = {count}
+root_chord = {root}
+tip_chord = 40
+span = {span}
+sweep = 40
+thickness = 2
+material = "balsa"
+{position}
+"""
+
+
+@pytest.mark.parametrize("fins, said", [
+    (dict(count=4, root=80, span=60, position="position = 120"), "its fins stand ahead of the middle of its body"),
+    (dict(count=4, root=200, span=300, position=""), "its fins carry most of the force at every angle"),
+    (dict(count=2, root=80, span=60, position=""), "its fins are edge-on to the wind and give no lift"),
+])
+def test_the_exception_note_names_the_fins_as_they_are(write_design, fins, said):
+    """The note on a high-α CP behind the low-α one said "its fins are small beside its body, so at small angles the
+    nose's lift keeps the CP forward" for fins 1.5 body diameters in span standing at 120-200 mm of a 500 mm rocket
+    (their lift keeps it forward: Barrowman 144.9 mm, high-α 236.0 mm), for fins 7.5 diameters in span (CNα 265 of
+    267) and for two fins edge-on at the roll tested (CNα 0). The reason now comes from the model's terms; a small
+    fin set at the tail (examples/unstable.toml) keeps the memo's usual words."""
+    import windtunnel
+    from windtunnel import pivot as pv
+
+    rocket = windtunnel.load(write_design(HAND.format(**fins)))
+    exp = pv.run(rocket, alpha=np.radians(np.arange(0, 91, 5.0)), pivots=20)
+    assert pv.high_behind_low(exp.readings, rocket.reference_diameter)
+    note = pv.high_behind_low_note(rocket, exp.model)
+    assert said in note and "small beside its body" not in note, note
+    unstable = windtunnel.load(EXAMPLES / "unstable.toml")
+    exp = pv.run(unstable, alpha=np.radians(np.arange(0, 91, 5.0)), pivots=20)
+    assert pv.high_behind_low(exp.readings, unstable.reference_diameter)
+    assert pv.high_behind_low_note(unstable, exp.model) == pv.HIGH_BEHIND_LOW
+

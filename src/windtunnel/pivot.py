@@ -256,9 +256,11 @@ HIGH_BEHIND_LOW = ("This rocket is an exception to the memo's rule that the high
                    "puts the CP near the centre of lateral area.")
 
 
-def high_behind_low_note(rocket) -> str:
+def high_behind_low_note(rocket, model: AlphaModel | None = None) -> str:
     """HIGH_BEHIND_LOW, or the reason that holds where its "small fins" and "the nose's lift" do not: a rocket with
-    no fins at all, or a part alone with no nose cone (a fin can), whose readings are the other way round too."""
+    no fins at all, or a part alone with no nose cone (a fin can), and, from ``model``'s terms (the one the readings
+    are of), fins edge-on at its roll, fins ahead of the body's middle, or fins that carry most of the side-on force
+    (each printed "its fins are small beside its body" before)."""
     exception = "an exception to the memo's rule that the high-α CP is generally ahead of the low-α one"
     sideways = ("while side-on the crossflow pushes on its whole side outline and puts the CP near the centre of "
                 "lateral area.")
@@ -268,6 +270,28 @@ def high_behind_low_note(rocket) -> str:
     if not rocket.body or rocket.body[0].kind != "nose":
         return (f"This model is {exception}: it has no nose cone (a part alone), so at small angles its CP is where "
                 f"its fins' lift acts, {sideways}")
+    if model is None:
+        return HIGH_BEHIND_LOW
+    fins = [t for t in model.terms if t.term in ("fin", "tube")]
+    body = [t for t in model.terms if t.term not in ("fin", "tube")]
+    fin_cna = sum(t.cn_alpha for t in fins)
+    if fin_cna <= 0.01 * model.cn_alpha:      # a 2-fin set seen edge-on: Barrowman's Σ sin² of its roll is 0
+        return (f"This rocket is {exception}: at the roll it is tested at, its fins are edge-on to the wind and give "
+                f"no lift, so at small angles the nose's lift alone keeps the CP forward, {sideways}")
+    fin_cn90, body_cn90 = sum(t.cn90 for t in fins), sum(t.cn90 for t in body)
+    fin_x0 = sum(t.cn_alpha * t.x0 for t in fins) / fin_cna
+    if body_cn90 > 0 and fin_x0 < sum(t.cn90 * t.x90 for t in body) / body_cn90:
+        return (f"This rocket is {exception}: its fins stand ahead of the middle of its body, so at small angles "
+                "their lift keeps the CP forward, while side-on the body's crossflow lift, spread along its length "
+                "behind them, pulls the CP back towards the centre of lateral area.")
+    if fin_cn90 + body_cn90 <= 0:    # --cdc 0 --fin-cn90 0: no crossflow term to name
+        return (f"This rocket is {exception} with the crossflow coefficients given (--cdc and --fin-cn90 0): side-on "
+                "only the lift terms are left.")
+    if fin_cn90 >= body_cn90:     # side-on the fins' push is the most of it (Hoerner's flat plate against Jorgensen's)
+        return (f"This rocket is {exception}: its fins carry most of the force at every angle, and it moves aft "
+                "along them: at small angles their lift acts in the front of their chord (Barrowman's fin CP, about a "
+                "quarter of the way back), "
+                "side-on their push acts at the centre of their area, further aft.")
     return HIGH_BEHIND_LOW
 
 

@@ -118,7 +118,7 @@ def table(exp, env=None, notes=()) -> str:
             extra = f"   (returns all the way to 0° only ahead of {f(rd.returns_limit)})"
         lines.append(f"    {name} (displaced {deg:g}°)  {f(rd.cp):>12}{extra}")
     if high_behind_low(exp.readings, s.reference_diameter):
-        lines.append(f"    note: {high_behind_low_note(r)}")
+        lines.append(f"    note: {high_behind_low_note(r, m)}")
     lines += ["",
               f"  Barrowman CP             {f(exp.barrowman_cp):>12}",
               f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll "

@@ -115,7 +115,7 @@ def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
     note = pivot.high_behind_low(exp.readings, a.rocket.reference_diameter)
     pages.text("A reading is the pivot at which the model displaced by that angle no longer returns: the CP at that "
                "angle. Margins are (CP − CG) / d: negative puts the CP ahead of the CG at that angle."
-               + (f" {pivot.high_behind_low_note(a.rocket)}" if note else ""), size=7, color=GREY, after=1.5)
+               + (f" {pivot.high_behind_low_note(a.rocket, exp.model)}" if note else ""), size=7, color=GREY, after=1.5)
 
     pages.heading("Pivot positions and what the model does")
     rows = [[length_text(g.start, u) + (f" – {length_text(g.stop, u)}" if g.stop != g.start else " only"), g.behaviour]

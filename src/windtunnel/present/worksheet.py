@@ -165,7 +165,7 @@ def build(rocket, paper: str = "a4", launch=None, no_go: str = "", incomplete: s
     a = analyze(rocket)
     slips = no_go_slips(rocket)
     givens, hand, missing, flown, climbing = _hand_method(rocket, launch)
-    predictions, readings = _pivot_predictions(rocket, a)
+    predictions, exp = _pivot_predictions(rocket, a)
     name = rocket.name or "unnamed design"
     with mpl.rc_context({**STYLE, "path.simplify": False}):
         pages = Pages(paper, name, document="Classroom worksheet")
@@ -181,8 +181,8 @@ def build(rocket, paper: str = "a4", launch=None, no_go: str = "", incomplete: s
         _balance_and_pivot(pages, a, predictions)
         _hand_page(pages, givens, hand, missing, blanks=True, flown=flown, device=device_word(rocket))
         _words_page(pages)
-        _answer_page(pages, a, givens, hand, missing, flown, predictions, readings, slips, climbing, no_go,
-                     incomplete)
+        _answer_page(pages, a, givens, hand, missing, flown, predictions, exp.readings, slips, climbing, no_go,
+                     incomplete, model=exp.model)
         pages.finish("windtunnel worksheet · print at 100 % (actual size)")
     r = a.rocket   # the rocket's CG and CP only where analyze gives them (an incomplete model: not its)
     return Worksheet(name, paper, count, len(pages.figures), a.lateral.centroid,
@@ -293,18 +293,18 @@ def _off_the_readings(x: float, readings, d: float, step: float, last: float) ->
     return float(x)
 
 
-def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
+def _pivot_predictions(rocket, a) -> tuple[list[dict], object]:
     """Suggested pin positions (every 5 mm, from two calibers ahead of the CG, or a caliber ahead of the CPs and
     of the last pin it returns from where those lie further forward, to the last place a pin can go through the
     airframe) and what the tool's
-    pivot dynamics predict for each, released at 15° and at 90° in a fan's wind."""
+    pivot dynamics predict for each, released at 15° and at 90° in a fan's wind; and the experiment they are of."""
     import numpy as np
 
     from .. import pivot
 
     exp = pivot.run(rocket, mach=0.03, displacements=RELEASES)
     if exp.mass <= 0:
-        return [], exp.readings
+        return [], exp
     d = rocket.reference_diameter
     last = last_pin(rocket)
     # an unstable rocket's CPs lie ahead of its CG: the pins start a caliber ahead of them and of the pins it still
@@ -322,7 +322,7 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
         for x, outcome, end in zip(picks, motion.outcome, motion.final_angle):
             out.append({"pivot": float(x), "release_deg": release, "outcome": outcome,
                         "final_angle_deg": float(math.degrees(end))})
-    return out, exp.readings
+    return out, exp
 
 
 def _roll_words(rocket, lateral) -> str:
@@ -499,7 +499,7 @@ def _words_page(pages: Pages) -> None:
 
 
 def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions, readings, slips=(),
-                 climbing: str = "", no_go: str = "", incomplete: str = "") -> None:
+                 climbing: str = "", no_go: str = "", incomplete: str = "", model=None) -> None:
     pages.new_page("Answers (for the teacher)")
     for said in slips:   # first: every answer below is of the rocket as the file describes it
         pages.text(f"Check the design first — analyze finds it no-go: {said} The answers below are of the rocket "
@@ -555,7 +555,7 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
     from ..pivot import high_behind_low, high_behind_low_note
     exception = high_behind_low(readings, d)
     pages.text(f"The memo's readings from the tool's model: low-α CP (15°) {at(low)}, high-α CP (90°) {at(high)}."
-               + (f" {high_behind_low_note(r)}" if exception else ""), size=9.5, after=0.5 if behind else 2)
+               + (f" {high_behind_low_note(r, model)}" if exception else ""), size=9.5, after=0.5 if behind else 2)
     if behind:   # the pins stop ahead of the tail's end: what lies behind them no pin can find
         pages.text(f"The {' and the '.join(behind)} {'is' if len(behind) == 1 else 'are'} behind the last pin "
                    f"({at(pin)}): no pin finds {'it' if len(behind) == 1 else 'them'}.", size=9.5, after=2)
