@@ -88,3 +88,17 @@ def test_the_exception_note_names_the_fins_as_they_are(write_design, fins, said)
     assert pv.high_behind_low(exp.readings, unstable.reference_diameter)
     assert pv.high_behind_low_note(unstable, exp.model) == pv.HIGH_BEHIND_LOW
 
+
+def test_the_demo_names_the_mach_of_the_airstream_it_draws(run_cli, tmp_path):
+    """demo --speed 100 was titled "in a 100 m/s airstream" with panel (b) "(15°, Mach 0.03)": --mach's default,
+    not the 0.29 of 100 m/s at sea level. Not given, the Mach is now the airstream's (10 m/s: 0.03 as before);
+    given, it is kept."""
+    runs = {}
+    for extra in ([], ["--speed", "100"], ["--speed", "100", "--mach", "0.05"]):
+        code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", tmp_path / "d.gif", "--duration", "0.1",
+                                 "--fps", "10", "--dpi", "30", *extra)
+        assert code == 0, err
+        runs[" ".join(extra)] = out
+    assert "(b) pivot at the low-α CP (15°, Mach 0.03)" in runs[""]
+    assert "(b) pivot at the low-α CP (15°, Mach 0.29)" in runs["--speed 100"]
+    assert "(b) pivot at the low-α CP (15°, Mach 0.05)" in runs["--speed 100 --mach 0.05"]

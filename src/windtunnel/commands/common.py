@@ -488,12 +488,14 @@ def paper_option(help: str):
                         show_default=True, help=help)
 
 
-def mach_option(default: float, help: str):
-    """``--mach``: checked against the range the aerodynamics covers (limits.py), as one line on error."""
+def mach_option(default: float | None, help: str):
+    """``--mach``: checked against the range the aerodynamics covers (limits.py), as one line on error (None: not
+    given, the command works it out)."""
     def check(ctx, param, value):
         from .. import limits
-        return limits.check("mach", value, "", "--mach")
-    return click.option("--mach", type=float, default=default, show_default=True, callback=check, help=help)
+        return value if value is None else limits.check("mach", value, "", "--mach")
+    return click.option("--mach", type=float, default=default, show_default=default is not None, callback=check,
+                        help=help)
 
 
 def input_files(path, rocket, *more) -> list:

@@ -33,7 +33,8 @@ from .pivot import coefficient_options, coefficients_from
 @click.option("--cg", "cg_text", metavar="X", help='Measured balance point from the nose tip, e.g. "221 mm" (a bare '
               "number is in the design's length unit; a mesh's own mass is placed so the rocket balances there): "
               "the CG drawn and the free-flight pivot.")
-@mach_option(0.03, "Mach number for the fin lift slope and CP (0–3; a classroom tunnel is slow).")
+@mach_option(None, "Mach number for the fin lift slope and CP (0–3) [default: the airstream's, --speed at sea level "
+                   "and 15 °C to 2 decimals: 0.03 at 10 m/s].")
 @coefficient_options
 @input_options
 def command(design, output, pivots, start, speed, duration, fps, dpi, free_flight, cg_text, mach, cdc, eta, fin_cn90,
@@ -51,6 +52,9 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
     if cg is not None:    # measured, as analyze takes it: a mesh's own mass placed so it balances there (its swing too)
         from ..inputs.mesh.construction import measured
         rocket = measured(rocket, cg, str(path))
+    if mach is None:   # the airstream drawn: --speed 100 was labelled "Mach 0.03", the old default, not its 0.29
+        from ..flight.atmosphere import Atmosphere
+        mach = round(speed / Atmosphere().state(0.0).speed_of_sound, 2)
     try:
         exp = run(rocket, displacements=(start, 90.0), mach=mach,
                   coefficients=coefficients_from(cdc, eta, fin_cn90, roll))
