@@ -168,7 +168,16 @@ def describe(pat: str, alpha_max_deg: float, balances: list[list[float]], past: 
     if pat == "+-+" and len(balances) == 2:
         return (f"returns from below {_span(balances[0])}; displaced beyond it, trims at "
                 f"{_span(balances[1])}")
-    return f"moment signs {pat} over α; balances at " + ", ".join(_span(b) for b in balances)
+    if "0" in pat or len(balances) != len(pat) - 1:
+        return f"moment signs {pat} over α; balances at " + ", ".join(_span(b) for b in balances)
+    # any longer pattern in the words of the rows above: restoring (+) below a balance and turning away (-) above
+    # it is an unstable balance, the other way round a stable trim
+    first = f"returns from below an unstable balance at {_span(balances[0])}" if pat[0] == "+" else \
+        f"leaves 0° and trims at {_span(balances[0])} (stable)"
+    steps = [f"{'an unstable balance' if sign == '+' else 'a stable trim'} at {_span(b)}"
+             for sign, b in zip(pat[1:], balances[1:])]
+    return (first + "; further out, " + ", then ".join(steps)
+            + (f"; displaced beyond the last, {end}" if pat[-1] == "-" else ""))
 
 
 @dataclass(frozen=True)
