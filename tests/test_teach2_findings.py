@@ -105,15 +105,15 @@ def test_the_demo_names_the_mach_of_the_airstream_it_draws(run_cli, tmp_path):
 
 
 def test_a_pin_row_with_several_balances_says_what_the_model_does():
-    """sv_engine-mount.3mf's pivot table printed "moment signs +-+- over α; balances at 4°, 12°, 76°" and "moment
-    signs -+- over α; balances at 14°–35°, 46°–71°" to a class: what the model does at that pin was not said, nor
-    where it ends beyond 90°. Any such pattern is now said in the words of the other rows."""
+    """sv_engine-mount.3mf's pivot table printed "moment signs +-+- over α; balances at 4°, 12°, 76°" and
+    "moment signs -+- over α; balances at 14°–35°, 46°–71°" to a class: what the model does at that pin was not
+    said, nor where it ends beyond 90°. Any such pattern is now said in the words of the other rows."""
     from windtunnel import pivot as pv
 
     said = pv.describe("+-+-", 90.0, [[4.0], [12.0], [76.0]], [101.0])
     assert said == ("returns from below an unstable balance at 4°; further out, a stable trim at 12°, then an "
                     "unstable balance at 76°; displaced beyond the last, turns past 90° and trims at 101°")
     said = pv.describe("-+-", 90.0, [[14.0, 35.0], [46.0, 71.0]], None)
-    assert said == ("leaves 0° and trims at 14°–35° (stable); further out, an unstable balance at 46°–71°; displaced "
-                    "beyond the last, turns past 90° to point downstream (tail into the wind)")
+    assert said == ("leaves 0° and trims at 14°–35° (stable); further out, an unstable balance at 46°–71°; "
+                    "displaced beyond the last, turns past 90° to point downstream (tail into the wind)")
     assert "moment signs" not in pv.describe("-+-+", 90.0, [[10.0], [40.0], [70.0]])

@@ -6,8 +6,8 @@ import math
 
 import click
 
-from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
-                     mach_option, needs_a_body, refused)
+from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options,
+                     load_input, mach_option, needs_a_body, refused)
 from .pivot import coefficient_options, coefficients_from
 
 

@@ -8,8 +8,8 @@ import click
 
 from .. import limits
 from . import analyze as analyze_command
-from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
-                     mach_option, needs_a_body, radians_as_degrees, to_json)
+from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options,
+                     load_input, mach_option, needs_a_body, radians_as_degrees, to_json)
 
 
 def parse_alpha_range(text: str):
