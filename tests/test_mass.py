@@ -80,6 +80,31 @@ def test_point_masses_and_overrides_combine_by_moments():
     assert launch.cg == pytest.approx((0.010 * 0.07 + 0.020 * 0.2 + tube.mass * tube.cg) / expected_mass)
 
 
+def test_a_part_weighed_with_no_material_keeps_its_shapes_pitch_inertia():
+    """A tube, nose, fin set, tube-fin set or lug weighed with no material or density has its shape's mass spread:
+    its own pitch inertia is the weighed mass times its material-made twin's per kilogram (a tube's
+    m[(R² + Ri²)/4 + L²/12]). It was 0: scaled by the weighed mass over a computed mass of 0."""
+    tube = {"kind": "body", "length": 0.3, "diameter": 0.04, "thickness": 0.001}
+    nose = {"kind": "nose", "shape": "ogive", "length": 0.1, "diameter": 0.04, "thickness": 0.0015}
+    fins = {"count": 3, "root_chord": 0.05, "tip_chord": 0.03, "span": 0.04, "sweep": 0.02, "thickness": 0.002}
+    tubes = {"count": 6, "length": 0.06, "thickness": 0.0005}
+    lug = {"length": 0.05, "diameter": 0.005, "inner_diameter": 0.004, "position": 0.2}
+    weighed = {"mass": 0.012}
+
+    def made(**given):
+        data = {"component": [{**nose, **given}, {**tube, **given}], "fins": [{**fins, **given}],
+                "tube_fins": [{**tubes, **given}], "lug": [{**lug, **given}]}
+        r = from_dict(data)
+        return [mass.body_part(r.body[0]), mass.body_part(r.body[1]), mass.fin_part(r.fins[0]),
+                mass.tube_fin_part(r.tube_fins[0]), mass.lug_part(r.lugs[0])]
+
+    for bare, twin in zip(made(**weighed), made(density=RHO)):
+        assert bare.mass == 0.012 and bare.cg == pytest.approx(twin.cg, rel=1e-12)
+        assert bare.inertia == pytest.approx(twin.inertia * 0.012 / twin.mass, rel=1e-9) and bare.inertia > 0
+    tube_part = made(**weighed)[1]
+    assert tube_part.inertia == pytest.approx(0.012 * ((0.02**2 + 0.019**2) / 4 + 0.3**2 / 12), rel=1e-9)
+
+
 def test_motor_burnout_moves_cg_forward_and_loses_propellant():
     """Estes C6: total 23.1 g, propellant 10.8 g (RASP header), CG at mid-length of its 70 mm."""
     r = rocket(motor={"designation": "C6-5"})

@@ -68,6 +68,13 @@ def _override(part: Part, mass: float | None, cg: float | None) -> Part:
     return Part(part.name, part.kind, new_mass, part.cg if cg is None else cg, part.inertia * scale, part.source)
 
 
+def _spread(st) -> float:
+    """The density a part's mass is spread by: its material's; for one weighed with no material or density (0), a
+    unit one, so its shape still gives the CG and own pitch inertia that ``_override`` scales to the weighed mass
+    (at 0 the scale was 0: a weighed 200 mm tube lost its m·L²/12, the Alpha so weighed read 11 % light in pitch)."""
+    return st.density if st.density > 0 or st.mass is None else 1.0
+
+
 def body_part(seg: BodySegment) -> Part:
     """Solid or shell of revolution: density × exact volume; I = ρ∫πr²(r²/4 + (x − x̄)²)dx."""
     return _body_part(seg, id(seg))
@@ -91,9 +98,10 @@ def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
         integrals = integrals - geometry.revolution(seg, inner=True)
     if integrals.volume <= 0:
         return 0.0, seg.x0 + seg.length / 2, 0.0
-    mass = st.density * integrals.volume
+    density = _spread(st)
+    mass = density * integrals.volume
     cg = integrals.first / integrals.volume
-    inertia = st.density * (integrals.quartic + integrals.second - 2 * cg * integrals.first
+    inertia = density * (integrals.quartic + integrals.second - 2 * cg * integrals.first
                             + cg * cg * integrals.volume)
     return mass, cg, inertia
 
@@ -101,12 +109,13 @@ def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
 def fin_part(fins: FinSet) -> Part:
     """Fins as flat plates: m = ρ·t·A per fin; pitch inertia counts each fin's roll angle."""
     area, cx, cy, ixx, iyy = geometry.fin_moments(fins)
-    per_fin = fins.structure.density * fins.thickness * area
+    density = _spread(fins.structure)
+    per_fin = density * fins.thickness * area
     mass = per_fin * fins.count
     cg = fins.x_root_le + cx
     # ∫(x − cx)² dm and ∫(r_b + y)² dm per fin; only the pitch-plane component of the radial arm counts.
-    axial = fins.structure.density * fins.thickness * (ixx - area * cx * cx)
-    radial = fins.structure.density * fins.thickness * (iyy + 2 * fins.body_radius * cy * area
+    axial = density * fins.thickness * (ixx - area * cx * cx)
+    radial = density * fins.thickness * (iyy + 2 * fins.body_radius * cy * area
                                                         + fins.body_radius**2 * area)
     inertia = fins.count * axial + radial * _cos_squared_sum(fins.count, fins.roll, fins.offsets)
     return _override(Part(fins.name, "fins", mass, cg, inertia, fins), fins.structure.mass, fins.structure.cg)
@@ -131,7 +140,7 @@ def lug_part(lug: LaunchLug) -> Part:
         volume = lug.volume if lug.volume is not None else np.pi / 4 * lug.length**2 * lug.outer_diameter
     else:
         volume = np.pi / 4 * (lug.outer_diameter**2 - lug.inner_diameter**2) * lug.length
-    mass = lug.structure.density * volume
+    mass = _spread(lug.structure) * volume
     part = Part(lug.name, "lug", mass, lug.x + lug.length / 2, mass * lug.length**2 / 12, lug)
     return _override(part, lug.structure.mass, lug.structure.cg)
 
@@ -140,7 +149,7 @@ def tube_fin_part(tubes: TubeFinSet) -> Part:
     """N tubes m = ρπ(ro² − ri²)L each (OpenRocket TubeFinSet); pitch inertia m[(ro² + ri²)/4 + L²/12] about
     each tube's CG, plus its arm to the rocket's axis in the pitch plane."""
     ro, ri, length = tubes.outer_radius, tubes.inner_radius, tubes.length
-    each = tubes.structure.density * np.pi * (ro * ro - ri * ri) * length
+    each = _spread(tubes.structure) * np.pi * (ro * ro - ri * ri) * length
     own = each * ((ro * ro + ri * ri) / 4 + length * length / 12)
     arm = each * tubes.axis_distance**2 * float(np.sum(np.cos(tubes.tube_angles()) ** 2))
     part = Part(tubes.name, "tube fins", each * tubes.count, tubes.x0 + length / 2, own * tubes.count + arm, tubes)
