@@ -202,7 +202,9 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
     for i, t in enumerate(rocket.tube_fins):
         out += [f"[[{prefix}tube_fins]]", f"name = {_str(t.name)}", f"count = {t.count}",
                 f"length = {_num(t.length * MM)}", f"diameter = {_num(2 * t.outer_radius * MM)}",
-                f"thickness = {_num((t.outer_radius - t.inner_radius) * MM)}", f"position = {_num(t.x0 * MM)}"]
+                f"thickness = {_num((t.outer_radius - t.inner_radius) * MM)}"]
+        if t.placed or abs(t.x1 - rocket.body[-1].x1) > 1e-9:   # (left out as _fins leaves it: read alike)
+            out.append(f"position = {_num(t.x0 * MM)}")
         if t.roll:
             out.append(f"roll = {_num(math.degrees(t.roll))}")
         out += _finish(t.finish) + _structure(t.structure, f"tube_fins[{i}] '{t.name}'", file) + [""]
@@ -287,7 +289,8 @@ def _pod(pod, where: str, file: str, table: str = "pod") -> list[str]:
         out.append(f"roll = {_num(math.degrees(pod.roll))}")
     out += [""] + _components(pod.body, x0, f"{table}.component", file, pod=True)
     for i, fins in enumerate(pod.fins):
-        out += _fins(fins, f"{where}.fins[{i}] '{fins.name}'", file, f"{table}.fins") + [""]
+        out += _fins(fins, f"{where}.fins[{i}] '{fins.name}'", file, f"{table}.fins",
+                     max(s.x1 for s in pod.body) if pod.body else None) + [""]
     return out
 
 

@@ -207,6 +207,8 @@ class TubeFinSet:
     structure: Structure = Structure()
     finish: str | None = None   # surface finish for skin friction; None: the rocket's
     drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
+    # False: a design's set with no ``position``, flush with the aft end by default (FinSet.placed's)
+    placed: bool = True
 
     @property
     def x1(self) -> float:

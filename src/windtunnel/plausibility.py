@@ -19,8 +19,8 @@ from .mass import Part, body_part, fin_part, launch_and_burnout, motor_part, str
 from .errors import InputError
 from .inputs.curve import UNCLOSED, ZERO_TAIL
 from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
-from .model import (STORED_SIMULATION, BodySegment, Rocket, body_radius_at, impulse_class_number, mesh_subject,
-                    named_class, named_thrust, part_alone)
+from .model import (STORED_SIMULATION, BodySegment, Rocket, TubeFinSet, body_radius_at, impulse_class_number,
+                    mesh_subject, named_class, named_thrust, part_alone)
 from .stability import Thresholds
 from .tube_pod_overlap import APART
 
@@ -1705,34 +1705,48 @@ def _fins(rocket: Rocket) -> list[Finding]:
         aft = max((s.x1 for s in pod.body), default=rocket.length)
         for f in pod.fins:
             out += _fin_set(rocket, f, pod.body, aft, f"'{f.name}' of the pod '{pod.name}'",
-                            f" of the pod '{pod.name}'" if pod.body else "", pod.count)
+                            f" of the pod '{pod.name}'" if pod.body else "", pod.count, pod)
     return out
 
 
-def _tail_cone_fins(rocket: Rocket, f, tapered: list[BodySegment]) -> Finding:
-    """A design's fin set given no ``position`` that the default (flush with the aft end) stands on a tail cone
-    (``tapered``, narrowing aft): where built fins end at the tail cone's front, as OpenRocket places a fin set at
-    the aft end of its own tube, the CP lies well ahead (Big Von Kármán's 5 cm fins, 5 of their 14 cm root on its
-    boat tail: 1.36 cal, GO; ahead of it 0.58, NO-GO). Both readings are said, with the launch margin of the fins
-    moved so; where the one shown passes and that one does not, one reading is GO and the other NO-GO
-    (``Finding.undecided``)."""
-    cone = max(tapered, key=lambda s: s.x1)
-    x0, u = f.x_root_le - (f.x_root_le + f.root_chord - cone.x0), rocket.length_unit
-    said, lowers, radius = "", None, body_radius_at(rocket.body, x0 + 0.5 * f.root_chord)
+def _tail_cone_fins(rocket: Rocket, f, tapered: list[BodySegment], pod, label: str) -> Finding:
+    """A design's fin set or tube-fin set given no ``position`` that the default (flush with the aft end: the
+    rocket's, or its pod's for ``pod``'s fins) stands on a tail cone (``tapered``, narrowing aft): where built fins end
+    at the tail cone's front, as OpenRocket places a fin set at the aft end of its own tube, the CP lies well ahead (Big
+    Von Kármán's 5 cm fins, 5 of their 14 cm root on its boat tail: 1.36 cal, GO; ahead of it 0.58, NO-GO; six tube
+    fins 40 of their 60 mm on a boat tail, 1.36 cal GO, ahead of it 0.10). Both readings are said, with the launch
+    margin of the set moved so; where the one shown passes and that one does not, one reading is GO and the other
+    NO-GO (``Finding.undecided``)."""
+    cone, tubes = max(tapered, key=lambda s: s.x1), isinstance(f, TubeFinSet)
+    fore, length = (f.x0, f.length) if tubes else (f.x_root_le, f.root_chord)
+    x0, u = cone.x0 - length, rocket.length_unit
+    said, lowers = "", None
+    radius = body_radius_at(pod.body if pod is not None else rocket.body, x0 + 0.5 * length)
     if x0 >= 0.0 and radius > 0:
         cg = f.structure.cg   # (a weighed cg moves with them)
-        ahead = replace(f, x_root_le=x0, body_radius=radius,
-                        structure=replace(f.structure, cg=None if cg is None else cg + x0 - f.x_root_le))
-        margins = [m for m in map(_launch_margin, (rocket, replace(rocket, fins=tuple(
-            ahead if g is f else g for g in rocket.fins)))) if m is not None]
+        structure = replace(f.structure, cg=None if cg is None else cg + x0 - fore)
+        ahead = replace(f, body_radius=radius, structure=structure, **{"x0" if tubes else "x_root_le": x0})
+        margins = [m for m in map(_launch_margin, (rocket, _with_part(rocket, f, ahead, pod))) if m is not None]
         if len(margins) == 2:
             said, lowers = (f"; ending at the front of '{cone.name}' (position = {units.to(x0, u):.4g}) the launch "
                             f"margin is {margins[1]:.2f} cal, not {margins[0]:.2f}"), margins[0] - margins[1]
+    whose, edge = "the pod's" if pod is not None else "the", "fore end" if tubes else "root's leading edge"
     return Finding("fins", "warn", f.name, "root on a cylinder",
-                   f"'{f.name}' have no position, so they sit flush with the aft end, "
-                   f"{_text(rocket, f.x_root_le + f.root_chord - cone.x0)} of their root on '{cone.name}', a "
-                   "tapering surface the model takes at one radius: give their position (their root's leading edge "
-                   f"from the nose tip){said}", lowers=lowers, undecided=True)
+                   f"{label} have no position, so they sit flush with {whose} aft end, "
+                   f"{_text(rocket, fore + length - cone.x0)} of their {'length' if tubes else 'root'} on "
+                   f"'{cone.name}', a tapering surface the model takes at one radius: give their position (their "
+                   f"{edge} from the nose tip){said}", lowers=lowers, undecided=True)
+
+
+def _with_part(rocket: Rocket, f, moved, pod=None) -> Rocket:
+    """``rocket`` with its fin set or tube-fin set ``f`` (a fin set of ``pod``'s) replaced by ``moved``."""
+    if pod is not None:
+        pods = tuple(replace(p, fins=tuple(moved if g is f else g for g in p.fins)) if p is pod else p
+                     for p in rocket.pods)
+        return replace(rocket, pods=pods)
+    if isinstance(f, TubeFinSet):
+        return replace(rocket, tube_fins=tuple(moved if g is f else g for g in rocket.tube_fins))
+    return replace(rocket, fins=tuple(moved if g is f else g for g in rocket.fins))
 
 
 def _tip_chord(points: np.ndarray, span: float) -> float:
@@ -1747,9 +1761,9 @@ def _tip_chord(points: np.ndarray, span: float) -> float:
 
 
 def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label: str, of: str,
-             count: int = 1) -> list[Finding]:
+             count: int = 1, pod=None) -> list[Finding]:
     """The findings of one fin set ``f`` (named ``label`` in them) on ``body``, whose aft end is ``aft`` (``of``
-    says whose: "" for the rocket's; ``count``: how many of it, a pod's its pods)."""
+    says whose: "" for the rocket's; ``count``: how many of it, a pod's its pods; ``pod``: the pod it is on)."""
     out = []
     x0, x1 = f.x_root_le, f.x_root_le + f.root_chord
     under = [s for s in body if s.x0 < x1 - 1e-9 and s.x1 > x0 + 1e-9]
@@ -1757,7 +1771,8 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
     if tapered:
         kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
         tail = [s for s in tapered if s.kind == "transition" and s.r_aft < s.r_fore]   # (narrowing aft)
-        out.append(_tail_cone_fins(rocket, f, tail) if tail and f in rocket.fins and not f.placed else
+        mine = f in rocket.fins or pod is not None
+        out.append(_tail_cone_fins(rocket, f, tail, pod, label) if tail and mine and not f.placed else
                    Finding("fins", "warn", f.name, "root on a cylinder",
                            f"{label} stand on {kinds}: their root follows a tapering surface the "
                            "model takes at one radius"))
@@ -2043,6 +2058,17 @@ def _tube_fins(rocket: Rocket) -> list[Finding]:
                                f"the {t.count} tubes of '{t.name}', {wide} across, cross one another round the "
                                f"{_text(rocket, 2.0 * t.body_radius)} body, where {fit} fit: no rocket is built so; "
                                "check the count and the diameter", t.count, fit, "", "at_most"))
+        # tubes on a nose cone or tail cone: glued along a cylinder as built, set here at its radius at their middle
+        tapered = [s for s in rocket.body if s.kind in ("nose", "transition") and s.x0 < t.x1 - 1e-9
+                   and s.x1 > t.x0 + 1e-9 and _tapers_under(s, t, t.x0, t.x1)]
+        tail = [s for s in tapered if s.kind == "transition" and s.r_aft < s.r_fore]   # (narrowing aft)
+        if tail and not t.placed:
+            out.append(_tail_cone_fins(rocket, t, tail, None, f"'{t.name}'"))
+        elif tapered:
+            kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
+            out.append(Finding("fins", "warn", t.name, "root on a cylinder",
+                               f"'{t.name}' stand on {kinds}: the tubes are set at one radius of a tapering "
+                               "surface, which they would not touch along their length"))
     return out
 
 
@@ -2052,7 +2078,7 @@ def _tapers_under(segment: BodySegment, fins, x0: float, x1: float) -> bool:
     of a millimetre under the root's end, or a "transition" that barely tapers, does not."""
     a, b = max(x0, segment.x0), min(x1, segment.x1)
     step = abs(float(segment.radius(np.array([a]))[0]) - float(segment.radius(np.array([b]))[0]))
-    return b - a >= TAPER_SHARE * fins.root_chord and step >= TAPER_STEP * fins.body_radius
+    return b - a >= TAPER_SHARE * (x1 - x0) and step >= TAPER_STEP * fins.body_radius   # (x1 − x0: the root chord)
 
 
 def _guides(rocket: Rocket) -> list[Finding]:

@@ -1120,7 +1120,8 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
                                    "tube fin needs its bore")
     return TubeFinSet(name=t.text("name", f"{count} tube fins"), count=count, x0=x0, length=length,
                       outer_radius=outer, inner_radius=outer - wall, body_radius=body_radius,
-                      roll=t.angle("roll"), structure=structure, finish=t.text("finish", choices=FINISHES))
+                      roll=t.angle("roll"), structure=structure, finish=t.text("finish", choices=FINISHES),
+                      placed=t.has("position"))
 
 
 def _pod(t: _Table, table, rocket: Rocket) -> Pod:

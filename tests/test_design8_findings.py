@@ -1,0 +1,119 @@
+"""The design tester's findings, eighth round (fix-design2): tube fins and a pod's fins left without a position,
+which default flush with the aft end onto a tail cone there (GO where built, ahead of the cone, they are NO-GO),
+read as the rocket's own fins have been since the seventh round."""
+import windtunnel
+from conftest import analyzed
+from windtunnel.design_writer import to_toml
+from windtunnel.plausibility import review
+
+NOSE_TUBE = """name = "tailed"
+units = { length = "mm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 70
+diameter = 24.8
+thickness = 1.5
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 250
+diameter = 24.8
+thickness = 0.5
+material = "cardboard"
+"""
+BOAT_TAIL = """[[component]]
+kind = "transition"
+name = "boat tail"
+length = 40
+fore_diameter = 24.8
+aft_diameter = 20
+thickness = 1
+material = "polystyrene"
+"""
+TUBES = '[[tube_fins]]\ncount = 6\nlength = 60\nthickness = 0.33\nmaterial = "paper"\n'
+MOTOR = '[motor]\ndesignation = "C6-5"\nmount_diameter = 18\n{}\n[recovery]\ndiameter = 450\n'
+FINS = ('[[fins]]\ncount = 3\nroot_chord = 50\ntip_chord = 25\nspan = 44\nsweep = 25\nthickness = 2.4\n'
+        'material = "balsa"\n')
+POD = """[[pod]]
+name = "side pods"
+count = 2
+offset = 25
+roll = 90
+position = 180
+[[pod.component]]
+kind = "nose"
+length = 25
+diameter = 13.7
+thickness = 1
+material = "polystyrene"
+[[pod.component]]
+kind = "body"
+length = 80
+diameter = 13.7
+thickness = 0.4
+material = "cardboard"
+[[pod.component]]
+kind = "transition"
+name = "pod tail"
+length = 30
+fore_diameter = 13.7
+aft_diameter = 8
+thickness = 1
+material = "polystyrene"
+[[pod.fins]]
+count = 3
+root_chord = 35
+tip_chord = 15
+span = 15
+sweep = 15
+thickness = 1.5
+material = "balsa"
+"""
+
+
+def _fins_checks(data: dict) -> list[dict]:
+    return [c for c in data["checks"] if c["name"] == "fins"]
+
+
+def test_tube_fins_left_to_default_onto_a_boat_tail_leave_ready_incomplete(run_cli, write_design):
+    """Six 60 mm tube fins with no position sat flush with the aft end, 40 mm on a 24.8 → 20 mm boat tail: STABLE
+    1.36 cal, GO, with no word of the tail cone. Ending at its front, as they are glued along a tube, the rocket is
+    0.10 cal, NO-GO (the tubes carry nearly all its lift). Both readings are now said, ready INCOMPLETE."""
+    text = NOSE_TUBE + BOAT_TAIL + TUBES + MOTOR.format("position = 340")
+    data, _ = analyzed(run_cli, write_design(text))
+    assert data["ready"] == "incomplete" and round(data["launch"]["margin_cal"], 2) == 1.36
+    found = _fins_checks(data)
+    assert len(found) == 1 and found[0]["undecided"] is True
+    said = found[0]["message"]
+    assert "'6 tube fins' have no position, so they sit flush with the aft end, 40 mm of their length on 'boat tail'" \
+        in said and "ending at the front of 'boat tail' (position = 260)" in said
+    ahead, _ = analyzed(run_cli, write_design(text.replace(TUBES, TUBES + "position = 260\n"), "ahead.toml"))
+    assert ahead["ready"] == "no-go" and ahead["launch"]["margin_cal"] < 1
+    flush, _ = analyzed(run_cli, write_design(text.replace(TUBES, TUBES + "position = 300\n"), "flush.toml"))
+    assert [c["message"] for c in _fins_checks(flush)] == [
+        "'6 tube fins' stand on a transition: the tubes are set at one radius of a tapering surface, which they "
+        "would not touch along their length."] and flush["ready"] == "go"
+    rocket = windtunnel.load(write_design(text, "again.toml"))   # an export leaves the position out, as given
+    assert not rocket.tube_fins[0].placed and "position = 300" not in to_toml(rocket)
+
+
+def test_a_pods_fins_left_to_default_onto_its_tail_cone_leave_ready_incomplete(run_cli, write_design):
+    """Two side pods, each nose, tube and a 13.7 → 8 mm tail cone, their three fins with no position: flush with
+    the pod's aft end, 30 of their 35 mm root on its tail cone. Read so 1.13 cal, GO, said only to "stand on a
+    transition"; with the fins ending at the tail cone's front (position = 250) it is 0.90 cal, NO-GO."""
+    text = NOSE_TUBE + FINS + POD + MOTOR.format("")
+    data, _ = analyzed(run_cli, write_design(text))
+    ahead, _ = analyzed(run_cli, write_design(text.replace("[[pod.fins]]\n", "[[pod.fins]]\nposition = 250\n"),
+                                              "ahead.toml"))
+    assert ahead["ready"] == "no-go" and data["ready"] == "incomplete"
+    found = _fins_checks(data)
+    assert len(found) == 1 and found[0]["undecided"] is True and found[0]["message"].startswith(
+        "One reading of the design is GO, the other NO-GO: '3 trapezoidal fins' of the pod 'side pods' have no "
+        "position, so they sit flush with the pod's aft end, 30 mm of their root on 'pod tail'")
+    assert (f"ending at the front of 'pod tail' (position = 250) the launch margin is "
+            f"{ahead['launch']['margin_cal']:.2f} cal, not {data['launch']['margin_cal']:.2f}") in found[0]["message"]
+    rocket = windtunnel.load(write_design(text, "again.toml"))
+    copy = windtunnel.load(write_design(to_toml(rocket), "copy.toml"))
+    assert [f.message for f in review(copy) if f.name == "fins"] == [f.message for f in review(rocket)
+                                                                      if f.name == "fins"]
