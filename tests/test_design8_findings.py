@@ -79,7 +79,8 @@ def _fins_checks(data: dict) -> list[dict]:
 def test_tube_fins_left_to_default_onto_a_boat_tail_leave_ready_incomplete(run_cli, write_design):
     """Six 60 mm tube fins with no position sat flush with the aft end, 40 mm on a 24.8 → 20 mm boat tail: STABLE
     1.36 cal, GO, with no word of the tail cone. Ending at its front, as they are glued along a tube, the rocket is
-    0.10 cal, NO-GO (the tubes carry nearly all its lift). Both readings are now said, ready INCOMPLETE."""
+    0.10 cal, NO-GO (the tubes carry nearly all its lift). Both readings are now said, ready INCOMPLETE; tubes
+    placed on the tail cone on purpose are said to stand on it."""
     text = NOSE_TUBE + BOAT_TAIL + TUBES + MOTOR.format("position = 340")
     data, _ = analyzed(run_cli, write_design(text))
     assert data["ready"] == "incomplete" and round(data["launch"]["margin_cal"], 2) == 1.36
@@ -90,6 +91,8 @@ def test_tube_fins_left_to_default_onto_a_boat_tail_leave_ready_incomplete(run_c
         in said and "ending at the front of 'boat tail' (position = 260)" in said
     ahead, _ = analyzed(run_cli, write_design(text.replace(TUBES, TUBES + "position = 260\n"), "ahead.toml"))
     assert ahead["ready"] == "no-go" and ahead["launch"]["margin_cal"] < 1
+    # (their default diameter, touching the body, is the one touching it there too: the margin said is the file's)
+    assert f"the launch margin is {ahead['launch']['margin_cal']:.2f} cal, not 1.36" in said
     flush, _ = analyzed(run_cli, write_design(text.replace(TUBES, TUBES + "position = 300\n"), "flush.toml"))
     assert [c["message"] for c in _fins_checks(flush)] == [
         "'6 tube fins' stand on a transition: the tubes are set at one radius of a tapering surface, which they "

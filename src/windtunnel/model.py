@@ -190,6 +190,13 @@ def span_angles(count: int, roll: float, extra_roll: float = 0.0,
     return roll + extra_roll + 2.0 * math.pi * np.arange(count) / count
 
 
+def touching_radius(body_radius: float, count: int) -> float:
+    """The outer radius of ``count`` tubes round a body of ``body_radius`` that touch it and their neighbours too,
+    R·sin(π/N)/(1 − sin(π/N)) for N > 2 (OpenRocket TubeFinSet, automatic); the body's radius for one or two."""
+    s = math.sin(math.pi / count)
+    return body_radius * s / (1 - s) if count > 2 else body_radius
+
+
 @dataclass(frozen=True)
 class TubeFinSet:
     """``count`` open tubes around the body (tube fins), parallel to the axis, evenly spaced in roll.

@@ -20,7 +20,7 @@ from .errors import InputError
 from .inputs.curve import UNCLOSED, ZERO_TAIL
 from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
 from .model import (STORED_SIMULATION, BodySegment, Rocket, TubeFinSet, body_radius_at, impulse_class_number,
-                    mesh_subject, named_class, named_thrust, part_alone)
+                    mesh_subject, named_class, named_thrust, part_alone, touching_radius)
 from .stability import Thresholds
 from .tube_pod_overlap import APART
 
@@ -1725,7 +1725,13 @@ def _tail_cone_fins(rocket: Rocket, f, tapered: list[BodySegment], pod, label: s
     if x0 >= 0.0 and radius > 0:
         cg = f.structure.cg   # (a weighed cg moves with them)
         structure = replace(f.structure, cg=None if cg is None else cg + x0 - fore)
-        ahead = replace(f, body_radius=radius, structure=structure, **{"x0" if tubes else "x_root_le": x0})
+        moved = {"x0": x0} if tubes else {"x_root_le": x0}
+        if tubes and abs(f.outer_radius - touching_radius(f.body_radius, f.count)) < 1e-9:
+            # the default diameter (touching the body there) is the one touching it where they are moved
+            wall = f.outer_radius - f.inner_radius
+            moved.update(outer_radius=touching_radius(radius, f.count), inner_radius=touching_radius(radius, f.count)
+                         - wall)
+        ahead = replace(f, body_radius=radius, structure=structure, **moved)
         margins = [m for m in map(_launch_margin, (rocket, _with_part(rocket, f, ahead, pod))) if m is not None]
         if len(margins) == 2:
             said, lowers = (f"; ending at the front of '{cone.name}' (position = {units.to(x0, u):.4g}) the launch "

@@ -19,7 +19,7 @@ from .. import fin_overlap, geometry, limits, materials, pod_place, shapes, tube
 from ..errors import InputError, printable
 from ..flight.recovery import RIPSTOP, streamer_cd
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
-                     Rocket, Structure, TubeFinSet, body_radius_at)
+                     Rocket, Structure, TubeFinSet, body_radius_at, touching_radius)
 from . import files, kept_parts, motors
 from .delay_beside import DESIGN, plugged_beside, plugged_word
 
@@ -1108,9 +1108,7 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
     body_radius = body_radius_at(rocket.body, x0 + length / 2)
     if body_radius <= 0:
         raise t.error("position", "the tubes are not on the body")
-    s = math.sin(math.pi / count)
-    touching = 2 * body_radius * s / (1 - s) if count > 2 else 2 * body_radius
-    outer = t.length("diameter", default=touching, positive=True) / 2
+    outer = t.length("diameter", default=2 * touching_radius(body_radius, count), positive=True) / 2
     structure = t.structure(solid_default=False, extent=(x0, x0 + length))
     wall = structure.thickness
     if wall is None:
