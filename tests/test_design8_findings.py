@@ -1,6 +1,7 @@
 """The design tester's findings, eighth round (fix-design2): tube fins and a pod's fins left without a position,
 which default flush with the aft end onto a tail cone there (GO where built, ahead of the cone, they are NO-GO),
-read as the rocket's own fins have been since the seventh round."""
+read as the rocket's own fins have been since the seventh round; a [[mass]] item's inertia, read bare in the file's
+units with nowhere to give its own."""
 import windtunnel
 from conftest import analyzed
 from windtunnel.design_writer import to_toml
@@ -120,3 +121,19 @@ def test_a_pods_fins_left_to_default_onto_its_tail_cone_leave_ready_incomplete(r
     copy = windtunnel.load(write_design(to_toml(rocket), "copy.toml"))
     assert [f.message for f in review(copy) if f.name == "fins"] == [f.message for f in review(rocket)
                                                                       if f.name == "fins"]
+
+
+def test_a_mass_items_inertia_takes_its_unit(write_design):
+    """A 20 g sled's own inertia written as every output prints it, 8e-5 kg·m², was refused ("must be a number")
+    and, bare in a g/mm file, read as 8e-5 g·mm² (1e-9 of it) in silence: its unit may now be written."""
+    import pytest
+    from windtunnel.errors import InputError
+    sled = '[[mass]]\nname = "sled"\nmass = 20\nposition = 100\ninertia = {}\n'
+    text = NOSE_TUBE + FINS + MOTOR.format("")
+    for written in ('"8e-5 kg m2"', '"8e-5 kg·m²"', '"800 g cm^2"', "80000"):
+        item = windtunnel.load(write_design(text + sled.format(written), "sled.toml")).masses[0]
+        assert item.inertia == pytest.approx(8e-5, rel=1e-12)
+    for wrong in ('"8e-5 kg m"', '"8e-5 N m2"', '"-1 kg m2"'):
+        with pytest.raises(InputError, match=r"mass\[0\]\.inertia: .* is not an inertia: a number, bare in the "
+                                             r"file's g·mm², or with its unit"):
+            windtunnel.load(write_design(text + sled.format(wrong), "sled.toml"))

@@ -1185,6 +1185,27 @@ def _freeform_points(t: _Table) -> tuple[tuple[float, float], ...]:
     return tuple(points)
 
 
+# A [[mass]] item's inertia with its unit: a mass unit times a length unit squared ("8e-5 kg m2", "80 g·cm²")
+INERTIA = re.compile(r"^\s*(?P<n>[0-9.]+(?:e[+-]?[0-9]+)?)\s*(?P<mass>[a-z]+)\s*[·*. ]?\s*(?P<length>[a-z]+)"
+                     r"\s*(?:\^?2|²)\s*$", re.IGNORECASE)
+
+
+def _inertia(t: _Table) -> float:
+    """A [[mass]] item's pitch moment of inertia about its own CG, kg·m²: bare in the file's (mass unit)·(length
+    unit)², g·mm² in a g/mm file (a bare 8e-5 meant in kg·m² is 1e9 times too small: nothing says so), or with
+    its unit, as every output prints it ("8e-5 kg m2")."""
+    raw = t.data.get("inertia")
+    if not isinstance(raw, str):
+        return t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
+    found = INERTIA.match(raw)
+    mass, length = (found["mass"].lower(), found["length"].lower()) if found else ("", "")
+    if mass not in units.MASS or length not in units.LENGTH:
+        raise t.error("inertia", f"{raw!r} is not an inertia: a number, bare in the file's {t.mass_unit}·"
+                                 f"{t.length_unit}², or with its unit, a mass unit times a length unit squared "
+                                 "(\"8e-5 kg m2\", \"80 g cm2\")")
+    return float(found["n"]) * units.MASS[mass] * units.LENGTH[length] ** 2
+
+
 def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     position = t.length("position", required=True, nonnegative=True)
     if position > rocket_length:
@@ -1194,8 +1215,7 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
         hint = f"; did you mean {units.to(position, u):.4g} {fits}?" if fits and not t.written("position") else ""
         raise t.error("position", f"{units.to(position, u):.4g} {u} is behind the rocket's aft end (at "
                                   f"{units.to(rocket_length, u):.4g} {u}; positions are from the nose tip){hint}")
-    # inertia: pitch moment of inertia about the item's own CG, in (mass unit)·(length unit)²
-    inertia = t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
+    inertia = _inertia(t)
     t._limit("inertia", inertia, "inertia")
     # zero allowed: "no nose weight" is where a sweep of it starts
     return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
