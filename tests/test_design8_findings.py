@@ -137,3 +137,15 @@ def test_a_mass_items_inertia_takes_its_unit(write_design):
         with pytest.raises(InputError, match=r"mass\[0\]\.inertia: .* is not an inertia: a number, bare in the "
                                              r"file's g·mm², or with its unit"):
             windtunnel.load(write_design(text + sled.format(wrong), "sled.toml"))
+
+
+def test_a_pods_fins_placed_from_the_pods_front_name_the_position_meant(write_design):
+    """A pod's fins at position = 70, measured from the pod's nose tip (the pod from 180 mm), were refused "the fin
+    root is not on the body" with no word of where the body is or what positions are measured from."""
+    import pytest
+    from windtunnel.errors import InputError
+    text = NOSE_TUBE + FINS + POD.replace("[[pod.fins]]\n", "[[pod.fins]]\nposition = 70\n") + MOTOR.format("")
+    with pytest.raises(InputError, match=r"pod\[0\]\.fins\[0\]\.position: the fin root \(70–105 mm\) is not on the "
+                                         r"body \(180–315 mm\): positions are from the rocket's nose tip; did you "
+                                         r"mean position = 250 \(read from the pod's front end\)\?"):
+        windtunnel.load(write_design(text))

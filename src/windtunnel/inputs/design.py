@@ -1054,7 +1054,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     root_mid = x_le + 0.5 * root_te
     body_radius = body_radius_at(rocket.body, root_mid)
     if body_radius <= 0 and not phantom_ok:
-        raise t.error("position", "the fin root is not on the body")
+        raise t.error("position", _off_body(t, rocket.body, x_le, root_te, "the fin root"))
     aft = root_te if kind == "elliptical" else max(x for x, _ in planform)   # (a swept tip may pass the root's end)
     structure = t.structure(solid_default=True, extent=(x_le + fore, x_le + aft))
     section = t.text("fin_section", choices=FIN_SECTIONS, spellings=SECTION_SPELLINGS)
@@ -1063,6 +1063,19 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                   roll=t.angle("roll"), cant=t.angle("cant", "cant"), structure=structure,
                   finish=t.text("finish", choices=FINISHES), section=section,
                   bevel=_bevel(t, section, root_te), placed=t.has("position"))
+
+
+def _off_body(t: _Table, body, x0: float, length: float, what: str) -> str:
+    """Why a part from ``x0`` (``length`` long) is not on ``body`` (a pod's own; the rocket's starts at 0), with
+    where the body is and, where the position read from the pod's front end puts it there (a pod's fins measured
+    from the pod's nose tip), that position."""
+    u, fore, aft = t.length_unit, body[0].x0, body[-1].x1
+    said = (f"{what} ({units.to(x0, u):.4g}–{units.to(x0 + length, u):.4g} {u}) is not on the body "
+            f"({units.to(fore, u):.4g}–{units.to(aft, u):.4g} {u}): positions are from the rocket's nose tip")
+    meant = x0 + fore
+    if fore > 0 and meant + length <= aft + 1e-9 and body_radius_at(body, meant + 0.5 * length) > 0:
+        said += f"; did you mean position = {round(units.to(meant, u), 4):g} (read from the pod's front end)?"
+    return said
 
 
 def _bevel(t: _Table, section: str | None, root: float) -> float | None:
