@@ -190,6 +190,13 @@ def span_angles(count: int, roll: float, extra_roll: float = 0.0,
     return roll + extra_roll + 2.0 * math.pi * np.arange(count) / count
 
 
+def touching_radius(body_radius: float, count: int) -> float:
+    """The outer radius of ``count`` tubes round a body of ``body_radius`` that touch it and their neighbours too,
+    R·sin(π/N)/(1 − sin(π/N)) for N > 2 (OpenRocket TubeFinSet, automatic); the body's radius for one or two."""
+    s = math.sin(math.pi / count)
+    return body_radius * s / (1 - s) if count > 2 else body_radius
+
+
 @dataclass(frozen=True)
 class TubeFinSet:
     """``count`` open tubes around the body (tube fins), parallel to the axis, evenly spaced in roll.
@@ -207,6 +214,8 @@ class TubeFinSet:
     structure: Structure = Structure()
     finish: str | None = None   # surface finish for skin friction; None: the rocket's
     drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
+    # False: a design's set with no ``position``, flush with the aft end by default (FinSet.placed's)
+    placed: bool = True
 
     @property
     def x1(self) -> float:

@@ -19,7 +19,7 @@ from .. import fin_overlap, geometry, limits, materials, pod_place, shapes, tube
 from ..errors import InputError, printable
 from ..flight.recovery import RIPSTOP, streamer_cd
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
-                     Rocket, Structure, TubeFinSet, body_radius_at)
+                     Rocket, Structure, TubeFinSet, body_radius_at, touching_radius)
 from . import files, kept_parts, motors
 from .delay_beside import DESIGN, plugged_beside, plugged_word
 
@@ -1054,7 +1054,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     root_mid = x_le + 0.5 * root_te
     body_radius = body_radius_at(rocket.body, root_mid)
     if body_radius <= 0 and not phantom_ok:
-        raise t.error("position", "the fin root is not on the body")
+        raise t.error("position", _off_body(t, rocket.body, x_le, root_te, "the fin root"))
     aft = root_te if kind == "elliptical" else max(x for x, _ in planform)   # (a swept tip may pass the root's end)
     structure = t.structure(solid_default=True, extent=(x_le + fore, x_le + aft))
     section = t.text("fin_section", choices=FIN_SECTIONS, spellings=SECTION_SPELLINGS)
@@ -1063,6 +1063,19 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                   roll=t.angle("roll"), cant=t.angle("cant", "cant"), structure=structure,
                   finish=t.text("finish", choices=FINISHES), section=section,
                   bevel=_bevel(t, section, root_te), placed=t.has("position"))
+
+
+def _off_body(t: _Table, body, x0: float, length: float, what: str) -> str:
+    """Why a part from ``x0`` (``length`` long) is not on ``body`` (a pod's own; the rocket's starts at 0), with
+    where the body is and, where the position read from the pod's front end puts it there (a pod's fins measured
+    from the pod's nose tip), that position."""
+    u, fore, aft = t.length_unit, body[0].x0, body[-1].x1
+    said = (f"{what} ({units.to(x0, u):.4g}–{units.to(x0 + length, u):.4g} {u}) is not on the body "
+            f"({units.to(fore, u):.4g}–{units.to(aft, u):.4g} {u}): positions are from the rocket's nose tip")
+    meant = x0 + fore
+    if fore > 0 and meant + length <= aft + 1e-9 and body_radius_at(body, meant + 0.5 * length) > 0:
+        said += f"; did you mean position = {round(units.to(meant, u), 4):g} (read from the pod's front end)?"
+    return said
 
 
 def _bevel(t: _Table, section: str | None, root: float) -> float | None:
@@ -1108,9 +1121,7 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
     body_radius = body_radius_at(rocket.body, x0 + length / 2)
     if body_radius <= 0:
         raise t.error("position", "the tubes are not on the body")
-    s = math.sin(math.pi / count)
-    touching = 2 * body_radius * s / (1 - s) if count > 2 else 2 * body_radius
-    outer = t.length("diameter", default=touching, positive=True) / 2
+    outer = t.length("diameter", default=2 * touching_radius(body_radius, count), positive=True) / 2
     structure = t.structure(solid_default=False, extent=(x0, x0 + length))
     wall = structure.thickness
     if wall is None:
@@ -1120,7 +1131,8 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
                                    "tube fin needs its bore")
     return TubeFinSet(name=t.text("name", f"{count} tube fins"), count=count, x0=x0, length=length,
                       outer_radius=outer, inner_radius=outer - wall, body_radius=body_radius,
-                      roll=t.angle("roll"), structure=structure, finish=t.text("finish", choices=FINISHES))
+                      roll=t.angle("roll"), structure=structure, finish=t.text("finish", choices=FINISHES),
+                      placed=t.has("position"))
 
 
 def _pod(t: _Table, table, rocket: Rocket) -> Pod:
@@ -1186,6 +1198,27 @@ def _freeform_points(t: _Table) -> tuple[tuple[float, float], ...]:
     return tuple(points)
 
 
+# A [[mass]] item's inertia with its unit: a mass unit times a length unit squared ("8e-5 kg m2", "80 g·cm²")
+INERTIA = re.compile(r"^\s*(?P<n>[0-9.]+(?:e[+-]?[0-9]+)?)\s*(?P<mass>[a-z]+)\s*[·*. ]?\s*(?P<length>[a-z]+)"
+                     r"\s*(?:\^?2|²)\s*$", re.IGNORECASE)
+
+
+def _inertia(t: _Table) -> float:
+    """A [[mass]] item's pitch moment of inertia about its own CG, kg·m²: bare in the file's (mass unit)·(length
+    unit)², g·mm² in a g/mm file (a bare 8e-5 meant in kg·m² is 1e9 times too small: nothing says so), or with
+    its unit, as every output prints it ("8e-5 kg m2")."""
+    raw = t.data.get("inertia")
+    if not isinstance(raw, str):
+        return t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
+    found = INERTIA.match(raw)
+    mass, length = (found["mass"].lower(), found["length"].lower()) if found else ("", "")
+    if mass not in units.MASS or length not in units.LENGTH:
+        raise t.error("inertia", f"{raw!r} is not an inertia: a number, bare in the file's {t.mass_unit}·"
+                                 f"{t.length_unit}², or with its unit, a mass unit times a length unit squared "
+                                 "(\"8e-5 kg m2\", \"80 g cm2\")")
+    return float(found["n"]) * units.MASS[mass] * units.LENGTH[length] ** 2
+
+
 def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     position = t.length("position", required=True, nonnegative=True)
     if position > rocket_length:
@@ -1195,8 +1228,7 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
         hint = f"; did you mean {units.to(position, u):.4g} {fits}?" if fits and not t.written("position") else ""
         raise t.error("position", f"{units.to(position, u):.4g} {u} is behind the rocket's aft end (at "
                                   f"{units.to(rocket_length, u):.4g} {u}; positions are from the nose tip){hint}")
-    # inertia: pitch moment of inertia about the item's own CG, in (mass unit)·(length unit)²
-    inertia = t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
+    inertia = _inertia(t)
     t._limit("inertia", inertia, "inertia")
     # zero allowed: "no nose weight" is where a sweep of it starts
     return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
