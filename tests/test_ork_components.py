@@ -297,6 +297,41 @@ def test_inner_tube_rings_bulkhead_engine_block_and_coupler(ork):
     assert coupler_part.cg == pytest.approx(0.1 - 0.02 + 0.02)
 
 
+
+def test_an_auto_ring_fits_a_tapering_parent_or_a_pod_tube_where_it_stands(ork):
+    """An "auto" bulkhead, ring or coupler takes the parent's inner radius at its own ends, the smaller
+    (OpenRocket RadiusRingComponent/ThicknessRingComponent.getOuterRadius; Transition.getInnerRadius(x) = r(x) − t):
+    a 10 mm plywood disc 30 mm behind an ogive nose's tip was weighed at the base's bore (2.2 g, 1.8 g too much in
+    the nose), and one in a pod's tube as 0 g."""
+    def auto(tag, name, at, length, extra=""):
+        return (f"<{tag}><name>{name}</name><axialoffset method='top'>{at}</axialoffset>"
+                f"<material type='bulk' density='630'>Ply</material><length>{length}</length>"
+                f"<outerradius>auto</outerradius>{extra}</{tag}>")
+    kids = (auto("bulkhead", "Disc", 0.03, 0.01) + auto("centeringring", "Ring", 0.05, 0.004)
+            + auto("tubecoupler", "Sleeve", 0.06, 0.05, "<thickness>0.001</thickness>"))
+    rocket = load(ork(nose(extra=f"<subcomponents>{kids}</subcomponents>") + tube()))
+    def bore(x):   # the 100 mm tangent ogive of 20 mm base radius, 2 mm wall
+        return or_radius("ogive", x, 0.1, 0.02, 1.0) - 0.002
+    assert part(rocket, "Disc").mass == pytest.approx(630 * math.pi * bore(0.03) ** 2 * 0.01, rel=1e-3)
+    assert part(rocket, "Ring").mass == pytest.approx(630 * math.pi * bore(0.05) ** 2 * 0.004, rel=1e-3)
+    ro = bore(0.06)   # past the base its aft end is clamped there; the fore end is the narrower
+    assert part(rocket, "Sleeve").mass == pytest.approx(630 * math.pi * (ro**2 - (ro - 0.001) ** 2) * 0.05, rel=1e-3)
+
+    mmt = ("<innertube><name>Pod MMT</name><axialoffset method='bottom'>0</axialoffset>"
+           "<material type='bulk' density='630'>Ply</material><length>0.03</length><outerradius>0.004</outerradius>"
+           "<thickness>0.0005</thickness></innertube>")
+    pod_kids = auto("bulkhead", "Pod disc", 0.0, 0.005) + mmt + auto("centeringring", "Pod ring", 0.04, 0.003,
+                                                                  "<innerradius>auto</innerradius>")
+    pod = ("<podset><name>Side pod</name><instancecount>2</instancecount><axialoffset method='top'>0.1</axialoffset>"
+           "<subcomponents>" + tube(name="Pod body", length=0.05, radius="0.008", children=pod_kids)
+           + "</subcomponents></podset>")
+    rocket = load(ork(nose() + tube(children=pod), name="pod.ork"))
+    disc = 630 * math.pi * 0.007**2 * 0.005                      # the pod tube's 7 mm bore
+    ring = 630 * math.pi * (0.007**2 - 0.004**2) * 0.003         # round the pod's motor tube
+    tube_mass = 630 * math.pi * (0.004**2 - 0.0035**2) * 0.03
+    assert part(rocket, "Side pod parts ×2").mass == pytest.approx(2 * (disc + ring + tube_mass))
+
+
 def test_launch_lug_and_rail_buttons(ork):
     lug = ("<launchlug><name>Lug</name><instancecount>1</instancecount><axialoffset method='middle'>0</axialoffset>"
            "<material type='bulk' density='680'>C</material><radius>0.0035</radius><length>0.035</length>"

@@ -66,6 +66,15 @@ class _Lists:
                 len(self.pods))
 
 
+def _inner_surface(seg):
+    """r(x) of a body segment's inner surface, max(r(x) − t, 0) (OpenRocket Transition.getInnerRadius; a tube's is
+    its constant bore); None for a solid or wall-less one (its inside is 0, as read before)."""
+    t = seg.structure.thickness
+    if not t:
+        return None
+    return lambda x: np.maximum(seg.radius(x) - t, 0.0)
+
+
 # The share of the lift-off mass that stock-named materials read far off their stock densities may move and still
 # be read as given (warned): 5 %, a small part's mass (a 56 g rocket's 2.8 g, its launch lug and rings together);
 # more is a mass (and CG) not known (Mapper._off_stock).
@@ -400,7 +409,8 @@ class Mapper(Reader):
         ork_body.shoulders(self, spec, seg)
         own = [("seg", seg_index)] + [("mass", i) for i in range(m0, len(self.out.masses))]
         mark, rings = self.out.mark(), len(self.out.rings)
-        inside = Frame(seg.x0, seg.length, r_max - t if t else 0.0, outer=seg.radius, name=seg.name)
+        inside = Frame(seg.x0, seg.length, r_max - t if t else 0.0, outer=seg.radius, name=seg.name,
+                       inner=_inner_surface(seg))
         self.children(el, inside, stage_index)
         mm = el.find("motormount")
         if mm is not None and el.tag == "bodytube":   # its own centering rings hold the motor, when it has some
@@ -437,7 +447,12 @@ class Mapper(Reader):
         sub.partial = Rocket(name="", body=tuple(sub.out.segments)) if sub.out.segments else None
         for spec in specs:
             seg = segs.get(id(spec))
-            pod_frame = Frame(spec["x0"], spec["length"], 0.0, outer=seg.radius if seg else None)
+            # (inside a pod's tube as inside the rocket's: an "auto" ring there fits it, and the inner tubes in it)
+            t = seg.structure.thickness if seg is not None else None
+            pod_frame = Frame(spec["x0"], spec["length"], max(seg.r_fore, seg.r_aft) - t if t else 0.0,
+                              outer=seg.radius if seg else None, name=seg.name if seg else "",
+                              inner=_inner_surface(seg) if seg else None)
+            tubes = ork_parts.inner_tube_ranges(sub, kids(spec["el"]), pod_frame)
             mark = sub.out.mark()
             for c in kids(spec["el"]):
                 if c.tag in FIN_TAGS:
@@ -446,7 +461,7 @@ class Mapper(Reader):
                     sub.warnings.append(f"{name_of(c)}: a pod inside a pod is not modelled; ignored")
                     sub.incomplete.append(f"{name_of(c)}: a pod inside a pod is not modelled")
                 else:
-                    sub.child(c, pod_frame, stage_index, [])
+                    sub.child(c, pod_frame, stage_index, tubes)
             mm = spec["el"].find("motormount")
             if mm is not None and seg is not None and spec["el"].tag == "bodytube":   # a pod's tube as its mount:
                 bore = 2.0 * (seg.r_aft - (seg.structure.thickness or 0.0))   # its bore, not the rocket's tube's

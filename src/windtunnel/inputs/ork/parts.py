@@ -205,9 +205,9 @@ def _cluster_inside(m, el, frame: Frame, config: str, count: int, ro: float) -> 
 def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "tube coupler")
     length = m.default(el, "length", 0.06, "TubeCoupler's")
-    ro = m.outer_radius(el, frame)
-    ri = max(ro - m.default(el, "thickness", 0.002, "TubeCoupler's"), 0.0)
     x0 = m.place(el, frame, length)
+    ro = m.outer_radius(el, frame, x0, length)
+    ri = max(ro - m.default(el, "thickness", 0.002, "TubeCoupler's"), 0.0)
     density, _ = m.material(el)
     m.out.masses.append(MassItem(name, *tube(density, ro, ri, length, x0 + length / 2), origin="computed"))
     own = _last_mass(m)
@@ -222,7 +222,7 @@ def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     # CenteringRing(), Bulkhead(): 2 mm; EngineBlock(): 5 mm
     length = m.default(el, "length", 0.005 if el.tag == "engineblock" else 0.002, f"{el.tag}'s")
     x0 = m.place(el, frame, length)
-    ro = m.outer_radius(el, frame)
+    ro = m.outer_radius(el, frame, x0, length)
     if el.tag == "bulkhead":
         ri = 0.0
     elif el.tag == "engineblock":

@@ -26,6 +26,18 @@ class Frame:
     # (RocketComponent.getComponentLocations: the parent's locations plus the child's own offsets), so an inner
     # tube's radial position adds to the tubes around it
     axis: tuple[float, float] = (0.0, 0.0)
+    # r(x) of the parent's inner surface where it tapers (a nose cone, a transition: OpenRocket's
+    # Transition.getInnerRadius(x) = max(r(x) − t, 0)); None: ``inner_radius`` everywhere
+    inner: object = None
+
+    def inner_at(self, x0: float, length: float) -> float:
+        """The parent's inner radius where a part from ``x0`` of ``length`` stands: the smaller of its values at the
+        part's two ends, each clamped to the parent (OpenRocket RadiusRingComponent.getOuterRadius, and
+        ThicknessRingComponent's: an "auto" ring, bulkhead, engine block or coupler fits the parent there)."""
+        if self.inner is None:
+            return self.inner_radius
+        ends = [min(max(x, self.x0), self.x0 + self.length) for x in (x0, x0 + length)]
+        return float(min(self.inner(ends)))
 
 
 def finite_text(el, tag: str) -> float | None:
@@ -306,8 +318,10 @@ class Reader:
         sep = self.number(el, "instanceseparation", separation)
         return [(name if count <= 1 else f"{name} {k + 1}", k * sep) for k in range(max(count, 1))]
 
-    def outer_radius(self, el, frame: Frame) -> float:
-        """A coupler's or ring's outer radius: "auto" (or none given) is the parent's inner radius."""
+    def outer_radius(self, el, frame: Frame, x0: float | None = None, length: float = 0.0) -> float:
+        """A coupler's or ring's outer radius: "auto" (or none given) is the parent's inner radius where the part
+        stands, from ``x0`` for ``length`` (``Frame.inner_at``; None: the parent's widest)."""
+        fits = frame.inner_radius if x0 is None else frame.inner_at(x0, length)
         if is_auto(el, "outerradius"):
-            return frame.inner_radius
-        return self.length(el, "outerradius", frame.inner_radius)
+            return fits
+        return self.length(el, "outerradius", fits)
