@@ -577,6 +577,25 @@ def test_unmapped_components_are_listed_with_their_treatment(ork):
     assert part(rocket, "Side pod: Pod body").mass == pytest.approx(2 * 500 * math.pi * (0.008**2 - 0.007**2) * 0.05)
 
 
+@pytest.mark.parametrize("host", ["centeringring", "trapezoidfinset", "masscomponent", "launchlug"])
+def test_a_component_inside_one_that_holds_none_is_said_ignored(ork, host):
+    """A 20 g weight written inside a ring, a fin set, a mass component or a lug was dropped without a word (GO as
+    without it); OpenRocket ignores it too (isCompatible false), saying so: now said, and still not counted."""
+    weight = ("<masscomponent><name>Nose weight</name><axialoffset method='top'>0</axialoffset>"
+              "<packedlength>0.01</packedlength><mass>0.02</mass></masscomponent>")
+    body = {"centeringring": "<length>0.003</length><outerradius>auto</outerradius>",
+            "trapezoidfinset": "<fincount>3</fincount><thickness>0.003</thickness><rootchord>0.05</rootchord>"
+                               "<tipchord>0.03</tipchord><sweeplength>0.02</sweeplength><height>0.04</height>",
+            "masscomponent": "<packedlength>0.01</packedlength><mass>0.001</mass>",
+            "launchlug": "<radius>0.003</radius><length>0.03</length><thickness>0.0005</thickness>"}[host]
+    kid = (f"<{host}><name>Host</name><axialoffset method='bottom'>0</axialoffset>"
+           f"<material type='bulk' density='600'>Ply</material>{body}<subcomponents>{weight}</subcomponents></{host}>")
+    rocket = load(ork(nose() + tube(children=kid)))
+    said = [w for w in rocket.warnings if "'Nose weight'" in w]
+    assert len(said) == 1 and said[0].startswith(f"Host: <masscomponent> 'Nose weight' written inside this {host}")
+    assert "ignored" in said[0] and not any(m.name == "Nose weight" for m in rocket.masses)
+
+
 def test_old_format_position_elements(ork):
     """Files before 1.5 place components with <position type=…> instead of <axialoffset method=…>."""
     kids = ("<masscomponent><name>Nose weight</name><position type='absolute'>0.05</position>"

@@ -43,6 +43,9 @@ HANDLERS = {
     "parachute": ork_recovery.recovery_device, "streamer": ork_recovery.recovery_device,
 }
 
+# The inner parts that hold others (OpenRocket InnerTube, TubeCoupler: isCompatible(InternalComponent))
+HOLDERS = ("innertube", "tubecoupler")
+
 
 @dataclass
 class _Lists:
@@ -345,6 +348,8 @@ class Mapper(Reader):
     def child(self, el, frame: Frame, stage_index: int, tubes) -> None:
         tag = el.tag
         handler = HANDLERS.get(tag)
+        if tag in FIN_TAGS or (handler is not None and tag not in HOLDERS):
+            self.holds_nothing(el)
         if tag in FIN_TAGS:
             ork_fins.fin_set(self, el, frame)
         elif tag in POD_TAGS:
@@ -360,6 +365,18 @@ class Mapper(Reader):
             what = f"a {tag} inside another component" if tag in BODY_TAGS else f"OpenRocket component <{tag}>"
             self.warnings.append(f"{name_of(el)}: {what} is not mapped; ignored")
             self.incomplete.append(f"{name_of(el)}: {what} is not modelled (its mass and aerodynamics are missing)")
+
+    def holds_nothing(self, el) -> None:
+        """Say the components written inside one that holds none (a fin set, a ring, a lug, a mass or recovery
+        item): none is mapped, as OpenRocket's ComponentHandler ignores them (isCompatible false: "cannot be
+        attached …; ignoring this component and its subcomponents"; earlier releases stop loading the file)."""
+        inside = kids(el)
+        if not inside:
+            return
+        listed = ", ".join(f"<{c.tag}> '{name_of(c)}'" for c in inside[:3]) + (" …" if len(inside) > 3 else "")
+        self.say(f"{name_of(el)}: {listed} written inside this {el.tag}, which holds no component in OpenRocket: "
+                 "ignored with everything inside, as OpenRocket ignores it (move it into a tube or nose cone "
+                 "there if it is part of the rocket)")
 
     def _within_rocket(self, el, mark) -> None:
         """Refuse an inner part, mass or recovery device whose CG, or a lug or rail button whose middle, lies
@@ -456,6 +473,7 @@ class Mapper(Reader):
             mark = sub.out.mark()
             for c in kids(spec["el"]):
                 if c.tag in FIN_TAGS:
+                    sub.holds_nothing(c)
                     ork_fins.fin_set(sub, c, pod_frame, in_pod=True)
                 elif c.tag in POD_TAGS:
                     sub.warnings.append(f"{name_of(c)}: a pod inside a pod is not modelled; ignored")
