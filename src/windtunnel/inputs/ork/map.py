@@ -169,6 +169,8 @@ class Mapper(Reader):
                      "reads an unknown version")
         name_unread(self, rocket_el)
         keep_the_last(self, rocket_el)
+        for comp in (c for c in subs if c.tag != "stage"):
+            self._loose(comp, "rocket", "stages")
         for number, st in enumerate(stages, 1):   # (OpenRocket numbers its motors' stages with it: it stays one)
             parts = st.find("subcomponents")
             if parts is None or len(parts) == 0:
@@ -195,7 +197,10 @@ class Mapper(Reader):
             for spec, seg_index in comps:
                 self._body_children(spec, seg_index, index)
             for comp in (c for c in kids(st) if c.tag not in BODY_TAGS):
-                self.child(comp, frame, index, [])
+                if comp.tag in POD_TAGS:
+                    self.child(comp, frame, index, [])
+                else:
+                    self._loose(comp, f"stage '{name_of(st)}'", "nose cones, tubes, transitions and pods")
             subtree = [("seg", i) for _, i in comps] + [r for r in ork_overrides.refs_since(self, mark)
                                                         if r[0] != "seg"]
             ork_overrides.apply(self, st, frame.x0, [], subtree)
@@ -365,6 +370,16 @@ class Mapper(Reader):
             what = f"a {tag} inside another component" if tag in BODY_TAGS else f"OpenRocket component <{tag}>"
             self.warnings.append(f"{name_of(el)}: {what} is not mapped; ignored")
             self.incomplete.append(f"{name_of(el)}: {what} is not modelled (its mass and aerodynamics are missing)")
+
+    def _loose(self, el, where: str, holds: str) -> None:
+        """A component written straight in the ``where`` (the rocket, a stage), which holds only ``holds``: a fin set
+        beside the tubes of a stage, a mass in no tube. OpenRocket ignores it (Rocket, AxialStage.isCompatible;
+        ComponentHandler: "cannot be attached"), so its rocket has no such part, while its file says it has one:
+        which is built is not known, so no verdict (a tail weight or the fins left out would read too stable)."""
+        self.say(f"{name_of(el)}: <{el.tag}> written straight in the {where}, which holds only {holds} in "
+                 "OpenRocket: ignored, as OpenRocket ignores it (move it into a tube or nose cone there)")
+        self.incomplete.append(f"{name_of(el)}: a <{el.tag}> written straight in the {where} (OpenRocket ignores it "
+                               "there): its mass and aerodynamics are missing")
 
     def holds_nothing(self, el) -> None:
         """Say the components written inside one that holds none (a fin set, a ring, a lug, a mass or recovery
