@@ -147,6 +147,13 @@ def test_not_openrocket_xml(tmp_path, text, message):
     assert message in line
 
 
+
+def test_a_rocksim_rkt_file_is_sent_to_openrocket(tmp_path):
+    """A RockSim .rkt given as it is said "unknown file type '.rkt'", where the same file renamed .ork got the
+    advice that helps (open it in OpenRocket, which imports RockSim designs, and save it as .ork)."""
+    line = hostile_error(tmp_path, b"<RockSimDocument><FileVersion>4</FileVersion></RockSimDocument>", "design.rkt")
+    assert "is a RockSim design (.rkt)" in line and "open it in OpenRocket and save it as .ork" in line
+
 @pytest.mark.parametrize("version", [f"1.{m}" for m in range(11)])
 def test_every_known_version_is_read(tmp_path, version):
     path = tmp_path / "v.ork"

@@ -54,6 +54,9 @@ def load(path: str | Path, **options) -> Rocket:
         raise InputError(str(path), "", f"is {kind}: give a design .toml, a mesh or an OpenRocket .ork file")
     if suffix in MOTOR_SUFFIXES:   # a motor's thrust curve given where the rocket goes
         raise motor_file_refused(path)
+    if suffix == ".rkt":   # RockSim's design: OpenRocket imports it, as one renamed .ork (ork/container)
+        raise InputError(str(path), "", "is a RockSim design (.rkt), which windtunnel does not read: open it in "
+                                        "OpenRocket and save it as .ork")
     raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
                                     f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)"
                                     + added_txt(path, MESH_SUFFIXES | {".toml", ".ork"}))
