@@ -471,6 +471,19 @@ def test_an_airframe_radius_in_millimetres_is_refused(ork):
     assert load(ork(nose() + tube(radius="0.2032"), name="h.ork")).reference_diameter == pytest.approx(0.4064)
 
 
+@pytest.mark.parametrize("tag,field,value", [("launchlug", "radius", "3.5"), ("railbutton", "outerdiameter", "9.7")])
+def test_a_launch_guide_size_in_millimetres_is_refused(ork, tag, field, value):
+    """A lug's <radius>3.5</radius> (mm meant) was read as a 7 m lug of 569 g: NO-GO "The C6 never lifts it off",
+    which sends the flyer to the motor. Refused in one line now, as an airframe radius is; a 1 in lug is read."""
+    guide = (f"<{tag}><name>Guide</name><axialoffset method='middle'>0</axialoffset><length>0.03</length>"
+             f"<thickness>0.0005</thickness><{field}>{value}</{field}></{tag}>")
+    with pytest.raises(InputError, match="wider than any rocket .*; millimetres written as metres") as error:
+        load(ork(nose() + tube(children=guide)))
+    assert error.value.field == f"{tag} 'Guide'.{field}"
+    big = guide.replace(f">{value}<", ">0.0127<" if tag == "launchlug" else ">0.0254<")
+    assert load(ork(nose() + tube(children=big), name="ok.ork")).lugs
+
+
 def test_mass_and_cg_overrides(ork):
     own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")
     rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))

@@ -12,6 +12,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from ... import limits
 from ...model import LaunchLug, MassItem, Structure, TubeFinSet
 from .motor import motor_mount
 from .read import Frame, finish, is_auto, kids, name_of
@@ -249,6 +250,7 @@ def launch_lug(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     name = name_of(el, "launch lug")
     length = m.default(el, "length", 0.03, "LaunchLug's")
     ro = m.default(el, "radius", 0.005, "LaunchLug's")
+    _guide_width(m, el, "radius", ro, 2 * ro)
     ri = max(ro - m.default(el, "thickness", 0.001, "LaunchLug's"), 0.0)
     x0 = m.place(el, frame, length)
     density, material = m.material(el)
@@ -259,11 +261,24 @@ def launch_lug(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     return [("lug", i) for i in range(l0, len(m.out.lugs))], x0
 
 
+def _guide_width(m, el, tag: str, value: float, width: float) -> None:
+    """Refuse a launch lug or rail button wider than any rocket's airframe (limits "airframe_width", as
+    body._airframe_width refuses a tube): a lug's radius in millimetres written as metres read a 7 mm lug as a 7 m
+    one of 569 g, and the verdict blamed the motor ("never lifts it off")."""
+    bounds = limits.RANGES["airframe_width"]
+    if width <= bounds.high:
+        return
+    hint = "; millimetres written as metres?" if width / 1000 <= bounds.high else ""
+    raise m.error(el, tag, f"{value:g} m makes the {el.tag} {width:g} m wide, wider than any rocket "
+                           f"({bounds.high:g} m: {bounds.what}){hint}")
+
+
 def rail_button(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     """A rail button (OpenRocket RailButton): base and flange discs of the outer diameter joined by a post;
     in the model a short lug whose outline is the button's footprint and height, with its real mass."""
     name = name_of(el, "rail button")
     d_out = m.length(el, "outerdiameter", 0.0097)
+    _guide_width(m, el, "outerdiameter", d_out, d_out)
     d_in = m.length(el, "innerdiameter", 0.008)
     height = m.length(el, "height", 0.0097)
     base, flange = m.length(el, "baseheight", 0.002), m.length(el, "flangeheight", 0.002)
