@@ -611,16 +611,19 @@ def test_a_component_inside_one_that_holds_none_is_said_ignored(ork, host):
 
 def test_a_part_written_straight_in_a_stage_or_the_rocket_gives_no_verdict(ork):
     """OpenRocket's stage holds only body components and pods, its rocket only stages (AxialStage, Rocket
-    .isCompatible): a fin set written beside the tubes was flown here (GO, 2.40 cal on the simple rocket) where
-    OpenRocket ignores it and has no fins; a weight beside the stages was dropped without a word. Which is built is
-    not known: now said, and no verdict."""
+    .isCompatible), a pod set only body components: a fin set written beside the tubes was flown here (GO, 2.40 cal
+    on the simple rocket) where OpenRocket ignores it and has no fins; a weight beside the stages or the pods was
+    dropped without a word. Which is built is not known: now said, and no verdict."""
     fins = ("<trapezoidfinset><name>Fins</name><fincount>3</fincount><thickness>0.003</thickness>"
             "<rootchord>0.05</rootchord><tipchord>0.03</tipchord><sweeplength>0.02</sweeplength>"
             "<height>0.04</height></trapezoidfinset>")
     weight = "<masscomponent><name>Weight</name><packedlength>0.01</packedlength><mass>0.02</mass></masscomponent>"
     stage = f"<stage><name>Sustainer</name><subcomponents>{nose()}{tube()}{fins}</subcomponents></stage>"
+    pods = ("<podset><name>Pods</name><instancecount>2</instancecount><subcomponents>" + weight
+            + tube(name="Pod body", length=0.05, radius="0.008") + "</subcomponents></podset>")
     for stages, name, where in ((stage, "Fins", "the stage 'Sustainer'"),
-                                (stage.replace(fins, "") + weight, "Weight", "the rocket")):
+                                (stage.replace(fins, "") + weight, "Weight", "the rocket"),
+                                (stage.replace(fins, pods), "Weight", "the podset 'Pods'")):
         rocket = load(ork("", stages=stages, name=f"{name}.ork"))
         assert not rocket.fins and not any(m.name == name for m in rocket.masses)
         assert any(w.startswith(f"{name}: <") and f"written straight in {where}" in w for w in rocket.warnings)

@@ -462,6 +462,13 @@ class Mapper(Reader):
         sub.config, sub.motor_overrides, sub.pod_copies = self.config, self.motor_overrides, count
         sub.at_stock, sub.off_stock = self.at_stock, self.off_stock   # (one list: its materials are the rocket's)
         specs = [ork_body.body_spec(sub, c, allow_zero=True) for c in kids(el) if c.tag in BODY_TAGS]
+        for c in (c for c in kids(el) if c.tag not in BODY_TAGS):   # (PodSet holds body components only;
+            if c.tag in POD_TAGS and el.tag != "podset":              # ParallelStage, an AxialStage, pods too)
+                self.warnings.append(f"{name_of(c)}: pods on side boosters are not modelled; ignored")
+                self.incomplete.append(f"{name_of(c)}: pods on side boosters are not modelled")
+            else:
+                self._loose(c, f"{el.tag} '{name}'", "nose cones, tubes and transitions"
+                            + (" and pods" if el.tag != "podset" else ""))
         x = fore = self.place(el, frame, sum(s["length"] for s in specs))
         for spec in specs:
             spec["x0"] = x
