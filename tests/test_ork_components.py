@@ -297,6 +297,41 @@ def test_inner_tube_rings_bulkhead_engine_block_and_coupler(ork):
     assert coupler_part.cg == pytest.approx(0.1 - 0.02 + 0.02)
 
 
+
+def test_an_auto_ring_fits_a_tapering_parent_or_a_pod_tube_where_it_stands(ork):
+    """An "auto" bulkhead, ring or coupler takes the parent's inner radius at its own ends, the smaller
+    (OpenRocket RadiusRingComponent/ThicknessRingComponent.getOuterRadius; Transition.getInnerRadius(x) = r(x) − t):
+    a 10 mm plywood disc 30 mm behind an ogive nose's tip was weighed at the base's bore (2.2 g, 1.8 g too much in
+    the nose), and one in a pod's tube as 0 g."""
+    def auto(tag, name, at, length, extra=""):
+        return (f"<{tag}><name>{name}</name><axialoffset method='top'>{at}</axialoffset>"
+                f"<material type='bulk' density='630'>Ply</material><length>{length}</length>"
+                f"<outerradius>auto</outerradius>{extra}</{tag}>")
+    kids = (auto("bulkhead", "Disc", 0.03, 0.01) + auto("centeringring", "Ring", 0.05, 0.004)
+            + auto("tubecoupler", "Sleeve", 0.06, 0.05, "<thickness>0.001</thickness>"))
+    rocket = load(ork(nose(extra=f"<subcomponents>{kids}</subcomponents>") + tube()))
+    def bore(x):   # the 100 mm tangent ogive of 20 mm base radius, 2 mm wall
+        return or_radius("ogive", x, 0.1, 0.02, 1.0) - 0.002
+    assert part(rocket, "Disc").mass == pytest.approx(630 * math.pi * bore(0.03) ** 2 * 0.01, rel=1e-3)
+    assert part(rocket, "Ring").mass == pytest.approx(630 * math.pi * bore(0.05) ** 2 * 0.004, rel=1e-3)
+    ro = bore(0.06)   # past the base its aft end is clamped there; the fore end is the narrower
+    assert part(rocket, "Sleeve").mass == pytest.approx(630 * math.pi * (ro**2 - (ro - 0.001) ** 2) * 0.05, rel=1e-3)
+
+    mmt = ("<innertube><name>Pod MMT</name><axialoffset method='bottom'>0</axialoffset>"
+           "<material type='bulk' density='630'>Ply</material><length>0.03</length><outerradius>0.004</outerradius>"
+           "<thickness>0.0005</thickness></innertube>")
+    pod_kids = auto("bulkhead", "Pod disc", 0.0, 0.005) + mmt + auto("centeringring", "Pod ring", 0.04, 0.003,
+                                                                  "<innerradius>auto</innerradius>")
+    pod = ("<podset><name>Side pod</name><instancecount>2</instancecount><axialoffset method='top'>0.1</axialoffset>"
+           "<subcomponents>" + tube(name="Pod body", length=0.05, radius="0.008", children=pod_kids)
+           + "</subcomponents></podset>")
+    rocket = load(ork(nose() + tube(children=pod), name="pod.ork"))
+    disc = 630 * math.pi * 0.007**2 * 0.005                      # the pod tube's 7 mm bore
+    ring = 630 * math.pi * (0.007**2 - 0.004**2) * 0.003         # round the pod's motor tube
+    tube_mass = 630 * math.pi * (0.004**2 - 0.0035**2) * 0.03
+    assert part(rocket, "Side pod parts ×2").mass == pytest.approx(2 * (disc + ring + tube_mass))
+
+
 def test_launch_lug_and_rail_buttons(ork):
     lug = ("<launchlug><name>Lug</name><instancecount>1</instancecount><axialoffset method='middle'>0</axialoffset>"
            "<material type='bulk' density='680'>C</material><radius>0.0035</radius><length>0.035</length>"
@@ -436,6 +471,19 @@ def test_an_airframe_radius_in_millimetres_is_refused(ork):
     assert load(ork(nose() + tube(radius="0.2032"), name="h.ork")).reference_diameter == pytest.approx(0.4064)
 
 
+@pytest.mark.parametrize("tag,field,value", [("launchlug", "radius", "3.5"), ("railbutton", "outerdiameter", "9.7")])
+def test_a_launch_guide_size_in_millimetres_is_refused(ork, tag, field, value):
+    """A lug's <radius>3.5</radius> (mm meant) was read as a 7 m lug of 569 g: NO-GO "The C6 never lifts it off",
+    which sends the flyer to the motor. Refused in one line now, as an airframe radius is; a 1 in lug is read."""
+    guide = (f"<{tag}><name>Guide</name><axialoffset method='middle'>0</axialoffset><length>0.03</length>"
+             f"<thickness>0.0005</thickness><{field}>{value}</{field}></{tag}>")
+    with pytest.raises(InputError, match="wider than any rocket .*; millimetres written as metres") as error:
+        load(ork(nose() + tube(children=guide)))
+    assert error.value.field == f"{tag} 'Guide'.{field}"
+    big = guide.replace(f">{value}<", ">0.0127<" if tag == "launchlug" else ">0.0254<")
+    assert load(ork(nose() + tube(children=big), name="ok.ork")).lugs
+
+
 def test_mass_and_cg_overrides(ork):
     own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")
     rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))
@@ -540,6 +588,47 @@ def test_unmapped_components_are_listed_with_their_treatment(ork):
     (pod,) = rocket.pods
     assert pod.count == 2 and [s.name for s in pod.body] == ["Pod body"]
     assert part(rocket, "Side pod: Pod body").mass == pytest.approx(2 * 500 * math.pi * (0.008**2 - 0.007**2) * 0.05)
+
+
+@pytest.mark.parametrize("host", ["centeringring", "trapezoidfinset", "masscomponent", "launchlug"])
+def test_a_component_inside_one_that_holds_none_is_said_ignored(ork, host):
+    """A 20 g weight written inside a ring, a fin set, a mass component or a lug was dropped without a word (GO as
+    without it); OpenRocket ignores it too (isCompatible false), saying so: now said, and still not counted."""
+    weight = ("<masscomponent><name>Nose weight</name><axialoffset method='top'>0</axialoffset>"
+              "<packedlength>0.01</packedlength><mass>0.02</mass></masscomponent>")
+    body = {"centeringring": "<length>0.003</length><outerradius>auto</outerradius>",
+            "trapezoidfinset": "<fincount>3</fincount><thickness>0.003</thickness><rootchord>0.05</rootchord>"
+                               "<tipchord>0.03</tipchord><sweeplength>0.02</sweeplength><height>0.04</height>",
+            "masscomponent": "<packedlength>0.01</packedlength><mass>0.001</mass>",
+            "launchlug": "<radius>0.003</radius><length>0.03</length><thickness>0.0005</thickness>"}[host]
+    kid = (f"<{host}><name>Host</name><axialoffset method='bottom'>0</axialoffset>"
+           f"<material type='bulk' density='600'>Ply</material>{body}<subcomponents>{weight}</subcomponents></{host}>")
+    rocket = load(ork(nose() + tube(children=kid)))
+    said = [w for w in rocket.warnings if "'Nose weight'" in w]
+    assert len(said) == 1 and said[0].startswith(f"Host: <masscomponent> 'Nose weight' written inside this {host}")
+    assert "ignored" in said[0] and not any(m.name == "Nose weight" for m in rocket.masses)
+
+
+def test_a_part_written_straight_in_a_stage_or_the_rocket_gives_no_verdict(ork):
+    """OpenRocket's stage holds only body components and pods, its rocket only stages (AxialStage, Rocket
+    .isCompatible), a pod set only body components: a fin set written beside the tubes was flown here (GO, 2.40 cal
+    on the simple rocket) where OpenRocket ignores it and has no fins; a weight beside the stages or the pods was
+    dropped without a word. Which is built is not known: now said, and no verdict."""
+    fins = ("<trapezoidfinset><name>Fins</name><fincount>3</fincount><thickness>0.003</thickness>"
+            "<rootchord>0.05</rootchord><tipchord>0.03</tipchord><sweeplength>0.02</sweeplength>"
+            "<height>0.04</height></trapezoidfinset>")
+    weight = "<masscomponent><name>Weight</name><packedlength>0.01</packedlength><mass>0.02</mass></masscomponent>"
+    stage = f"<stage><name>Sustainer</name><subcomponents>{nose()}{tube()}{fins}</subcomponents></stage>"
+    pods = ("<podset><name>Pods</name><instancecount>2</instancecount><subcomponents>" + weight
+            + tube(name="Pod body", length=0.05, radius="0.008") + "</subcomponents></podset>")
+    for stages, name, where in ((stage, "Fins", "the stage 'Sustainer'"),
+                                (stage.replace(fins, "") + weight, "Weight", "the rocket"),
+                                (stage.replace(fins, pods), "Weight", "the podset 'Pods'")):
+        rocket = load(ork("", stages=stages, name=f"{name}.ork"))
+        assert not rocket.fins and not any(m.name == name for m in rocket.masses)
+        assert any(w.startswith(f"{name}: <") and f"written straight in {where}" in w for w in rocket.warnings)
+        assert any(f"written straight in {where}" in r for r in rocket.incomplete)
+        assert analyze(rocket).verdict == "incomplete"
 
 
 def test_old_format_position_elements(ork):

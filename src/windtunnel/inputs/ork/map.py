@@ -43,6 +43,9 @@ HANDLERS = {
     "parachute": ork_recovery.recovery_device, "streamer": ork_recovery.recovery_device,
 }
 
+# The inner parts that hold others (OpenRocket InnerTube, TubeCoupler: isCompatible(InternalComponent))
+HOLDERS = ("innertube", "tubecoupler")
+
 
 @dataclass
 class _Lists:
@@ -64,6 +67,15 @@ class _Lists:
     def mark(self) -> tuple[int, int, int, int, int, int]:
         return (len(self.segments), len(self.fins), len(self.lugs), len(self.masses), len(self.tube_fins),
                 len(self.pods))
+
+
+def _inner_surface(seg):
+    """r(x) of a body segment's inner surface, max(r(x) − t, 0) (OpenRocket Transition.getInnerRadius; a tube's is
+    its constant bore); None for a solid or wall-less one (its inside is 0, as read before)."""
+    t = seg.structure.thickness
+    if not t:
+        return None
+    return lambda x: np.maximum(seg.radius(x) - t, 0.0)
 
 
 # The share of the lift-off mass that stock-named materials read far off their stock densities may move and still
@@ -157,6 +169,8 @@ class Mapper(Reader):
                      "reads an unknown version")
         name_unread(self, rocket_el)
         keep_the_last(self, rocket_el)
+        for comp in (c for c in subs if c.tag != "stage"):
+            self._loose(comp, "rocket", "stages")
         for number, st in enumerate(stages, 1):   # (OpenRocket numbers its motors' stages with it: it stays one)
             parts = st.find("subcomponents")
             if parts is None or len(parts) == 0:
@@ -183,7 +197,10 @@ class Mapper(Reader):
             for spec, seg_index in comps:
                 self._body_children(spec, seg_index, index)
             for comp in (c for c in kids(st) if c.tag not in BODY_TAGS):
-                self.child(comp, frame, index, [])
+                if comp.tag in POD_TAGS:
+                    self.child(comp, frame, index, [])
+                else:
+                    self._loose(comp, f"stage '{name_of(st)}'", "nose cones, tubes, transitions and pods")
             subtree = [("seg", i) for _, i in comps] + [r for r in ork_overrides.refs_since(self, mark)
                                                         if r[0] != "seg"]
             ork_overrides.apply(self, st, frame.x0, [], subtree)
@@ -336,6 +353,8 @@ class Mapper(Reader):
     def child(self, el, frame: Frame, stage_index: int, tubes) -> None:
         tag = el.tag
         handler = HANDLERS.get(tag)
+        if tag in FIN_TAGS or (handler is not None and tag not in HOLDERS):
+            self.holds_nothing(el)
         if tag in FIN_TAGS:
             ork_fins.fin_set(self, el, frame)
         elif tag in POD_TAGS:
@@ -351,6 +370,28 @@ class Mapper(Reader):
             what = f"a {tag} inside another component" if tag in BODY_TAGS else f"OpenRocket component <{tag}>"
             self.warnings.append(f"{name_of(el)}: {what} is not mapped; ignored")
             self.incomplete.append(f"{name_of(el)}: {what} is not modelled (its mass and aerodynamics are missing)")
+
+    def _loose(self, el, where: str, holds: str) -> None:
+        """A component written straight in the ``where`` (the rocket, a stage), which holds only ``holds``: a fin set
+        beside the tubes of a stage, a mass in no tube. OpenRocket ignores it (Rocket, AxialStage.isCompatible;
+        ComponentHandler: "cannot be attached"), so its rocket has no such part, while its file says it has one:
+        which is built is not known, so no verdict (a tail weight or the fins left out would read too stable)."""
+        self.say(f"{name_of(el)}: <{el.tag}> written straight in the {where}, which holds only {holds} in "
+                 "OpenRocket: ignored, as OpenRocket ignores it (move it into a tube or nose cone there)")
+        self.incomplete.append(f"{name_of(el)}: a <{el.tag}> written straight in the {where} (OpenRocket ignores it "
+                               "there): its mass and aerodynamics are missing")
+
+    def holds_nothing(self, el) -> None:
+        """Say the components written inside one that holds none (a fin set, a ring, a lug, a mass or recovery
+        item): none is mapped, as OpenRocket's ComponentHandler ignores them (isCompatible false: "cannot be
+        attached …; ignoring this component and its subcomponents"; earlier releases stop loading the file)."""
+        inside = kids(el)
+        if not inside:
+            return
+        listed = ", ".join(f"<{c.tag}> '{name_of(c)}'" for c in inside[:3]) + (" …" if len(inside) > 3 else "")
+        self.say(f"{name_of(el)}: {listed} written inside this {el.tag}, which holds no component in OpenRocket: "
+                 "ignored with everything inside, as OpenRocket ignores it (move it into a tube or nose cone "
+                 "there if it is part of the rocket)")
 
     def _within_rocket(self, el, mark) -> None:
         """Refuse an inner part, mass or recovery device whose CG, or a lug or rail button whose middle, lies
@@ -400,7 +441,8 @@ class Mapper(Reader):
         ork_body.shoulders(self, spec, seg)
         own = [("seg", seg_index)] + [("mass", i) for i in range(m0, len(self.out.masses))]
         mark, rings = self.out.mark(), len(self.out.rings)
-        inside = Frame(seg.x0, seg.length, r_max - t if t else 0.0, outer=seg.radius, name=seg.name)
+        inside = Frame(seg.x0, seg.length, r_max - t if t else 0.0, outer=seg.radius, name=seg.name,
+                       inner=_inner_surface(seg))
         self.children(el, inside, stage_index)
         mm = el.find("motormount")
         if mm is not None and el.tag == "bodytube":   # its own centering rings hold the motor, when it has some
@@ -420,6 +462,13 @@ class Mapper(Reader):
         sub.config, sub.motor_overrides, sub.pod_copies = self.config, self.motor_overrides, count
         sub.at_stock, sub.off_stock = self.at_stock, self.off_stock   # (one list: its materials are the rocket's)
         specs = [ork_body.body_spec(sub, c, allow_zero=True) for c in kids(el) if c.tag in BODY_TAGS]
+        for c in (c for c in kids(el) if c.tag not in BODY_TAGS):   # (PodSet holds body components only;
+            if c.tag in POD_TAGS and el.tag != "podset":              # ParallelStage, an AxialStage, pods too)
+                self.warnings.append(f"{name_of(c)}: pods on side boosters are not modelled; ignored")
+                self.incomplete.append(f"{name_of(c)}: pods on side boosters are not modelled")
+            else:
+                self._loose(c, f"{el.tag} '{name}'", "nose cones, tubes and transitions"
+                            + (" and pods" if el.tag != "podset" else ""))
         x = fore = self.place(el, frame, sum(s["length"] for s in specs))
         for spec in specs:
             spec["x0"] = x
@@ -437,16 +486,22 @@ class Mapper(Reader):
         sub.partial = Rocket(name="", body=tuple(sub.out.segments)) if sub.out.segments else None
         for spec in specs:
             seg = segs.get(id(spec))
-            pod_frame = Frame(spec["x0"], spec["length"], 0.0, outer=seg.radius if seg else None)
+            # (inside a pod's tube as inside the rocket's: an "auto" ring there fits it, and the inner tubes in it)
+            t = seg.structure.thickness if seg is not None else None
+            pod_frame = Frame(spec["x0"], spec["length"], max(seg.r_fore, seg.r_aft) - t if t else 0.0,
+                              outer=seg.radius if seg else None, name=seg.name if seg else "",
+                              inner=_inner_surface(seg) if seg else None)
+            tubes = ork_parts.inner_tube_ranges(sub, kids(spec["el"]), pod_frame)
             mark = sub.out.mark()
             for c in kids(spec["el"]):
                 if c.tag in FIN_TAGS:
+                    sub.holds_nothing(c)
                     ork_fins.fin_set(sub, c, pod_frame, in_pod=True)
                 elif c.tag in POD_TAGS:
                     sub.warnings.append(f"{name_of(c)}: a pod inside a pod is not modelled; ignored")
                     sub.incomplete.append(f"{name_of(c)}: a pod inside a pod is not modelled")
                 else:
-                    sub.child(c, pod_frame, stage_index, [])
+                    sub.child(c, pod_frame, stage_index, tubes)
             mm = spec["el"].find("motormount")
             if mm is not None and seg is not None and spec["el"].tag == "bodytube":   # a pod's tube as its mount:
                 bore = 2.0 * (seg.r_aft - (seg.structure.thickness or 0.0))   # its bore, not the rocket's tube's
