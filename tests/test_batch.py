@@ -77,6 +77,34 @@ def test_a_batch_no_file_of_which_is_read_writes_its_table_and_exits_2(run_cli, 
     assert code == 0 and "2 with an error" in err, err
 
 
+def test_every_row_has_the_same_columns_whether_or_not_a_file_was_read(run_cli, tmp_path, write_design):
+    """A batch whose files all failed had `file`, `name`, `error` alone in its JSON and CSV: a script reading
+    row["ready"] got a KeyError, where a batch with one file read gives `"ready": null` in the failed rows."""
+    bad = write_design("name = 'x'\n[[component]]\nkind = 'nose'\nlength = -5\n", "bad.toml")
+    out = tmp_path / "r.csv"
+    columns = {}
+    for files in ((bad,), (bad, EXAMPLES / "alpha.toml")):
+        code, shown, err = run_cli("batch", *files, "--workers", "1", "--json", "-o", out)
+        document = json.loads(shown)
+        assert all(list(row) == document["columns"] for row in document["rows"])
+        assert document["rows"][0]["ready"] is None and "rail_exit_speed" in document["columns"]
+        header = next(csv.reader(io.StringIO(out.read_text())))
+        assert header == document["columns"]
+        columns[len(files)] = header
+    assert columns[1] == columns[2]
+
+
+def test_a_mesh_with_file_in_a_batch_is_said_to_be_one(run_cli, write_design):
+    """A folder's file of [[mass]], [motor] and [recovery] alone (a mesh's --with file) was refused as "a design
+    needs at least a nose cone", with no word of what it is."""
+    extras = ROOT / "meshes" / "extras" / "alpha.toml"
+    code, out, err = run_cli("batch", extras, "--workers", "1")
+    assert code == 2 and "reads as a mesh's --with file" in out and f"--with {extras}" in out, out
+    other = write_design("name = 'x'\n[motor]\ndesignation = 'C6-5'\n", "named.toml")   # a design's own key
+    code, _, err = run_cli("analyze", other)
+    assert code == 2 and "needs at least a nose cone" in err, err
+
+
 def test_a_folder_and_a_quoted_glob(run_cli, tmp_path):
     code, out, err = run_cli("batch", EXAMPLES, str(ROOT / "meshes" / "a*.stl"), "--workers", "1", "--json")
     assert code == 0, err

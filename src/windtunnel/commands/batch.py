@@ -28,7 +28,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
             rail_text, wind_limit_text, **mesh):
     """Analyse FILES (designs, meshes, .ork; folders and quoted globs too): one row each, errors in their row."""
     from ..studies import batch, engine
-    from ..studies.rows import columns
+    from ..studies.rows import BATCH_COLUMNS, columns
     from .fly import rail_length
 
     analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
@@ -70,14 +70,15 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
                       progress=not as_json, timeout=timeout, label="batch")
     for row, path in zip(rows, paths):
         row["file"] = str(path)
-    names = columns(rows, ("file", "name"))
+    # the same columns whether or not a file was read (an all-failed batch had file, name, error alone)
+    names = columns(rows, ("file", "name"), BATCH_COLUMNS + (("report",) if report_dir else ()))
     document = {"columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
         write_table(output, rows, names, document)
     if as_json:
         click.echo(to_json(document))
     else:
-        click.echo(study_table(rows, names, ["file", "name"], output, files=True))
+        click.echo(study_table(rows, columns(rows, ("file", "name")), ["file", "name"], output, files=True))
     if output or report_dir:
         wrote = " and ".join(p for p in (output, report_dir and f"the reports in {report_dir}") if p)
         click.echo(wrote_line(wrote, rows, "files"), err=True)

@@ -738,6 +738,10 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
     missed unit (``parts_sized`` checks the whole body, with its motor)."""
     metres = in_metres_unsaid(data) if metres is None else metres
     raw_components = _array(data, "component", file, where + "component")
+    if not raw_components and not where and _extras_alone(data):
+        raise InputError(file, "component", "missing: this reads as a mesh's --with file (only [[mass]], [motor] "
+                                            "and [recovery] tables), not a design: give it with its mesh, "
+                                            f"windtunnel analyze ROCKET.stl --with {shlex.quote(file)}")
     if not raw_components:
         raise InputError(file, where + "component", "missing: each stage needs its own body ([[stage.component]] "
                                                     "tables)" if where else "missing: a design needs at least a "
@@ -755,6 +759,11 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
         raise
     _tubes_apart(raw_components, body, tables, file, where)
     return body
+
+
+def _extras_alone(data: dict) -> bool:
+    """A file of a mesh's --with tables alone (load_extras' keys, some part among them): no design to analyse."""
+    return bool(data) and set(data) <= EXTRAS_KEYS and bool(set(data) & {"mass", "motor", "recovery"})
 
 
 def _tubes_apart(raw: list, body: list, tables, file: str, where: str) -> None:

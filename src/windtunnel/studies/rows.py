@@ -17,6 +17,8 @@ ANALYSIS_COLUMNS = ("motor_configuration", "other_configurations", "ready", "ver
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
                     "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count", "incomplete")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
+# A batch row's, each in every row (null where a file failed): a script reads row["ready"] of any batch
+BATCH_COLUMNS = ANALYSIS_COLUMNS + RAIL_COLUMNS
 FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed", "descent_rate")
 
 
@@ -104,10 +106,10 @@ def failure(exc: BaseException) -> str:
     return f"internal error (a bug, please report it): {type(exc).__name__}: {exc}"
 
 
-def columns(rows: list[dict], first: tuple[str, ...]) -> list[str]:
-    """``first`` (the inputs), then the result columns any row has, in table order (a batch's ``report`` path
-    last), then ``error``."""
-    present = set().union(*rows) if rows else set()
+def columns(rows: list[dict], first: tuple[str, ...], always: tuple[str, ...] = ()) -> list[str]:
+    """``first`` (the inputs), then the result columns any row has or ``always`` names, in table order (a batch's
+    ``report`` path last), then ``error``."""
+    present = set().union(*rows, always) if rows else set(always)
     results = [c for c in ANALYSIS_COLUMNS + RAIL_COLUMNS + FLIGHT_COLUMNS + ("report",) if c in present]
     return [*first, *results, "error"]
 
