@@ -283,6 +283,24 @@ def test_a_folder_named_as_well_as_the_folder_around_it_is_not_said_left_out(tmp
     assert left == [f"{tmp_path / 'old'}/"]
 
 
+def test_a_link_to_a_folder_is_said_left_out_not_followed(tmp_path):
+    """A batch folder's links to folders (`loop -> .`, `loop2.toml -> ../club`) were neither rows nor in the "left
+    out" line (they lead to a folder named, so read as named themselves): now named, and not followed."""
+    from windtunnel.studies.batch import expand
+    import shutil
+    club = tmp_path / "club"
+    (club / "sub").mkdir(parents=True)
+    shutil.copy(EXAMPLES / "alpha.toml", club / "alpha.toml")
+    (club / "loop").symlink_to(".")
+    (club / "loop2.toml").symlink_to("../club")
+    files, left, _ = expand([str(club)])
+    assert files == [club / "alpha.toml"]
+    assert left == [f"{club / 'loop'}/ (a link to a folder, not followed)",
+                    f"{club / 'loop2.toml'}/ (a link to a folder, not followed)", f"{club / 'sub'}/"]
+    files, left, _ = expand([str(club), str(club / "loop")])   # named itself: searched, not left out
+    assert files == [club / "alpha.toml"] and f"{club / 'loop'}/ (a link to a folder, not followed)" not in left
+
+
 def test_an_ork_whose_other_configurations_are_no_go_says_so_in_its_row_and_report(run_cli, tmp_path):
     """The 3D-printable rocket's row and report read `go` for its default B6-4 alone, where analyze --all-configs
     judges its three C6 configurations NO-GO at 0.86 cal: a signed page that read go for every motor it names."""

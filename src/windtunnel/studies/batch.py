@@ -51,8 +51,8 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
                 empty.append(InputError(arg, "", "the folder holds no design, mesh or .ork file "
                                                  f"({', '.join(sorted(known))})"))
             out += found
-            left += [str(p) + ("/" if p.is_dir() else "") for p in sorted(path.iterdir())
-                     if p not in found and not p.name.startswith(".")]
+            left += [_left_name(p) for p in sorted(path.iterdir()) if p not in found and not p.name.startswith(".")
+                     and not _named_inside(p, arguments)]
         elif glob.has_magic(arg) and not path.exists():
             found = _matching(arg, known)
             if not found:
@@ -93,10 +93,26 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
                      + ", ".join(map(str, motors)))
     notes += [f"{p} is named {times[p.resolve()]} times (by its name, a folder or a glob): one row"
               for p in files if times[p.resolve()] > 1]
-    # a folder inside one named, named itself ("club/ club/juniors/"), is searched: not "left out", as it was said
-    named = {Path(a).resolve() for a in arguments if Path(a).is_dir()}
-    left = [p for p in left if not (p.endswith("/") and Path(p).resolve() in named)]
     return files, left, notes
+
+
+def _left_name(path: Path) -> str:
+    """A folder's entry left out, as said: a folder with "/"; a link to a folder (``loop -> .``) said to be one, not
+    followed (where it leads may be the folder itself, or anywhere)."""
+    if path.is_symlink() and path.is_dir():
+        return f"{path}/ (a link to a folder, not followed)"
+    return str(path) + ("/" if path.is_dir() else "")
+
+
+def _named_inside(path: Path, arguments: list[str]) -> bool:
+    """A folder inside one named, named itself ("club/ club/juniors/"), is searched: not "left out", as it was said.
+    A link to a folder is itself only when named by its own name, not by where it leads (``loop -> .``)."""
+    import os
+    if not path.is_dir():
+        return False
+    if path.is_symlink():
+        return any(os.path.abspath(a) == os.path.abspath(path) for a in arguments)
+    return any(Path(a).is_dir() and Path(a).resolve() == path.resolve() for a in arguments)
 
 
 def _near_folder(path: Path) -> str:
