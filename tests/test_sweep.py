@@ -142,7 +142,12 @@ def test_range_values_units_and_whole_numbers():
                               "read in the file's g, not the others')"),
     ("mass[0].mass=8 g:0.02:2", "'8 g:0.02:2' gives a unit on one end only: give it on both"),
     ("fins[0].span=4 cm,6", "mixes numbers with and without a unit"),
-    ("fins[0].span=50 mm,2 in,0.06", "mixes numbers with and without a unit")])
+    ("fins[0].span=50 mm,2 in,0.06", "mixes numbers with and without a unit"),
+    # a decimal comma reads as the list 1 (mm), 5 cm: both readings named (it said the list's alone)
+    ("fins[0].span=1,5 cm", "'1,5 cm': did you mean \"1.5 cm\" (a decimal comma: write a decimal point)? As a list "
+                            "it mixes numbers with and without a unit"),
+    ("fins[0].span=2 cm,1,5 cm", "did you mean \"2 cm,1.5 cm\""),
+    ("fins[0].span=1,500 cm", "'1,500 cm' mixes numbers")])   # (1500 or 1.5: the thousands reading too)
 def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, said):
     """`span=20 kg:70 kg:5` gave five row errors and exit 0; `span=0.02:0.07:5` in a mm file (meant as metres) gave
     five 'unstable' rows of 0.02 mm fins. Both are now one line, exit 2, before any variant is run."""

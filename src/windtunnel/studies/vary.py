@@ -385,6 +385,18 @@ def _words(text: str, spec: str) -> tuple[str, ...]:
     return items
 
 
+def _decimal_comma(items, typed) -> str | None:
+    """The list read with its first decimal comma as a point ("1,5 cm" → "1.5 cm": a bare whole number before a
+    number with a unit, the comma between them), or None; a lone group of three ("1,500 cm") may group thousands."""
+    for i in range(len(items) - 1):
+        after = re.match(r"(\d+)(\D.*)", items[i + 1])
+        if not typed[i] and typed[i + 1] and after and re.fullmatch(r"[-+]?\d+", items[i]):
+            dotted = units.typed_decimal(f"{items[i]},{after.group(1)}")
+            if dotted is not None:
+                return ",".join([*items[:i], dotted + after.group(2), *items[i + 2:]])
+    return None
+
+
 def _list(text: str, spec: str, bare: str):
     """``A,B,…``: numbers (each with its own unit, or none: then in ``bare``, the file's unit for the field,
     whose numbers are all given in the first one's unit) or words such as motor designations."""
@@ -402,7 +414,10 @@ def _list(text: str, spec: str, bare: str):
         return items, None, ""
     typed = [units.canonical(m.group(2) or "") for m in parsed]
     if any(typed) and not all(typed):   # "4 cm,6": 6 cm or the file's 6 mm? Only the user knows
-        raise _error(spec, f"{text!r} mixes numbers with and without a unit: give each its unit"
+        comma = _decimal_comma(items, typed)
+        said = f"{text!r}: did you mean \"{comma}\" (a decimal comma: write a decimal point)? As a list it" \
+            if comma else f"{text!r}"
+        raise _error(spec, f"{said} mixes numbers with and without a unit: give each its unit"
                      + (f" (a bare one is read in the file's {bare}, not the others')" if bare else ""))
     written = [u or bare for u in typed]
     unit = written[0]
