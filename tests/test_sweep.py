@@ -155,6 +155,16 @@ def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, sa
     assert code == 2 and said in err and len(err.strip().splitlines()) == 1, err
 
 
+@pytest.mark.parametrize("spec", ["fins[0] .span=30", "fins [0].span=30,40", "fins[0].\tspan=30:40:2"])
+def test_a_space_inside_a_field_path_is_one_line_naming_the_path_meant(run_cli, spec):
+    """`fins[0] .span=30` was taken, its column named "fins[0] .span_mm"; around the path a space is still fine."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1")
+    assert code == 2 and "has a space inside it" in err and "did you mean fins[0].span?" in err, err
+    assert len(err.strip().splitlines()) == 1
+    code, out, err = run_cli("sweep", ALPHA, "--vary", " fins[0].span =30", "--workers", "1", "--json")
+    assert code == 0 and "fins[0].span_mm" in json.loads(out)["columns"], err
+
+
 def test_bare_millimetres_in_an_inch_design_are_refused():
     """25.4×, under the first rule's 30×: `span=40:60:3` in an inch design flew 40–60 inch fins on a 1-inch rocket."""
     data = {"units": {"length": "in"}, "component": [{"kind": "nose"}], "fins": [{"span": 1.969}]}

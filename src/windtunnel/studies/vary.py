@@ -223,6 +223,10 @@ def _unquoted(text: str) -> str:
 
 def parse_path(path: str, spec: str | None = None) -> tuple[tuple[str, int | None], ...]:
     """``pod[0].fins[1].span`` → (("pod", 0), ("fins", 1), ("span", None))."""
+    if re.search(r"\s", path.strip()):   # "fins[0] .span" was taken, its column "fins[0] .span_mm"; no key has one
+        meant = re.sub(r"\s+", "", path)
+        raise _error(spec or path, f"{path.strip()!r} has a space inside it, and no field's path does: did you mean "
+                                   f"{meant}?")
     steps = []
     for part in path.split("."):
         match = _STEP.match(part.strip())
