@@ -190,6 +190,7 @@ def test_a_study_row_names_each_number_as_the_nested_document_does(docs):
     JSON has the same value; those that do not are the row's own (docs/json.md, "Study rows")."""
     nested = flat(docs["analyze"])
     row = docs["batch"]["rows"][0]
+    row = {c: v for c, v in row.items() if v is not None}   # (every batch row has every column: null, none here)
     shared = [c for c in row if c in nested]
     own = set(row) - set(shared)
     assert own <= {"file", "min_margin_cal", "warning_count", "failed_checks", "warned_checks", "error"}, own
