@@ -77,6 +77,34 @@ def test_a_batch_no_file_of_which_is_read_writes_its_table_and_exits_2(run_cli, 
     assert code == 0 and "2 with an error" in err, err
 
 
+def test_every_row_has_the_same_columns_whether_or_not_a_file_was_read(run_cli, tmp_path, write_design):
+    """A batch whose files all failed had `file`, `name`, `error` alone in its JSON and CSV: a script reading
+    row["ready"] got a KeyError, where a batch with one file read gives `"ready": null` in the failed rows."""
+    bad = write_design("name = 'x'\n[[component]]\nkind = 'nose'\nlength = -5\n", "bad.toml")
+    out = tmp_path / "r.csv"
+    columns = {}
+    for files in ((bad,), (bad, EXAMPLES / "alpha.toml")):
+        code, shown, err = run_cli("batch", *files, "--workers", "1", "--json", "-o", out)
+        document = json.loads(shown)
+        assert all(list(row) == document["columns"] for row in document["rows"])
+        assert document["rows"][0]["ready"] is None and "rail_exit_speed" in document["columns"]
+        header = next(csv.reader(io.StringIO(out.read_text())))
+        assert header == document["columns"]
+        columns[len(files)] = header
+    assert columns[1] == columns[2]
+
+
+def test_a_mesh_with_file_in_a_batch_is_said_to_be_one(run_cli, write_design):
+    """A folder's file of [[mass]], [motor] and [recovery] alone (a mesh's --with file) was refused as "a design
+    needs at least a nose cone", with no word of what it is."""
+    extras = ROOT / "meshes" / "extras" / "alpha.toml"
+    code, out, err = run_cli("batch", extras, "--workers", "1")
+    assert code == 2 and "reads as a mesh's --with file" in out and f"--with {extras}" in out, out
+    other = write_design("name = 'x'\n[motor]\ndesignation = 'C6-5'\n", "named.toml")   # a design's own key
+    code, _, err = run_cli("analyze", other)
+    assert code == 2 and "needs at least a nose cone" in err, err
+
+
 def test_a_folder_and_a_quoted_glob(run_cli, tmp_path):
     code, out, err = run_cli("batch", EXAMPLES, str(ROOT / "meshes" / "a*.stl"), "--workers", "1", "--json")
     assert code == 0, err
@@ -253,6 +281,24 @@ def test_a_folder_named_as_well_as_the_folder_around_it_is_not_said_left_out(tmp
     files, left, _ = expand([str(tmp_path), str(tmp_path / "juniors")])
     assert tmp_path / "juniors" / "alpha.toml" in files
     assert left == [f"{tmp_path / 'old'}/"]
+
+
+def test_a_link_to_a_folder_is_said_left_out_not_followed(tmp_path):
+    """A batch folder's links to folders (`loop -> .`, `loop2.toml -> ../club`) were neither rows nor in the "left
+    out" line (they lead to a folder named, so read as named themselves): now named, and not followed."""
+    from windtunnel.studies.batch import expand
+    import shutil
+    club = tmp_path / "club"
+    (club / "sub").mkdir(parents=True)
+    shutil.copy(EXAMPLES / "alpha.toml", club / "alpha.toml")
+    (club / "loop").symlink_to(".")
+    (club / "loop2.toml").symlink_to("../club")
+    files, left, _ = expand([str(club)])
+    assert files == [club / "alpha.toml"]
+    assert left == [f"{club / 'loop'}/ (a link to a folder, not followed)",
+                    f"{club / 'loop2.toml'}/ (a link to a folder, not followed)", f"{club / 'sub'}/"]
+    files, left, _ = expand([str(club), str(club / "loop")])   # named itself: searched, not left out
+    assert files == [club / "alpha.toml"] and f"{club / 'loop'}/ (a link to a folder, not followed)" not in left
 
 
 def test_an_ork_whose_other_configurations_are_no_go_says_so_in_its_row_and_report(run_cli, tmp_path):

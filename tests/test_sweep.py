@@ -142,12 +142,27 @@ def test_range_values_units_and_whole_numbers():
                               "read in the file's g, not the others')"),
     ("mass[0].mass=8 g:0.02:2", "'8 g:0.02:2' gives a unit on one end only: give it on both"),
     ("fins[0].span=4 cm,6", "mixes numbers with and without a unit"),
-    ("fins[0].span=50 mm,2 in,0.06", "mixes numbers with and without a unit")])
+    ("fins[0].span=50 mm,2 in,0.06", "mixes numbers with and without a unit"),
+    # a decimal comma reads as the list 1 (mm), 5 cm: both readings named (it said the list's alone)
+    ("fins[0].span=1,5 cm", "'1,5 cm': did you mean \"1.5 cm\" (a decimal comma: write a decimal point)? As a list "
+                            "it mixes numbers with and without a unit"),
+    ("fins[0].span=2 cm,1,5 cm", "did you mean \"2 cm,1.5 cm\""),
+    ("fins[0].span=1,500 cm", "'1,500 cm' mixes numbers")])   # (1500 or 1.5: the thousands reading too)
 def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, said):
     """`span=20 kg:70 kg:5` gave five row errors and exit 0; `span=0.02:0.07:5` in a mm file (meant as metres) gave
     five 'unstable' rows of 0.02 mm fins. Both are now one line, exit 2, before any variant is run."""
     code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1")
     assert code == 2 and said in err and len(err.strip().splitlines()) == 1, err
+
+
+@pytest.mark.parametrize("spec", ["fins[0] .span=30", "fins [0].span=30,40", "fins[0].\tspan=30:40:2"])
+def test_a_space_inside_a_field_path_is_one_line_naming_the_path_meant(run_cli, spec):
+    """`fins[0] .span=30` was taken, its column named "fins[0] .span_mm"; around the path a space is still fine."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1")
+    assert code == 2 and "has a space inside it" in err and "did you mean fins[0].span?" in err, err
+    assert len(err.strip().splitlines()) == 1
+    code, out, err = run_cli("sweep", ALPHA, "--vary", " fins[0].span =30", "--workers", "1", "--json")
+    assert code == 0 and "fins[0].span_mm" in json.loads(out)["columns"], err
 
 
 def test_bare_millimetres_in_an_inch_design_are_refused():
