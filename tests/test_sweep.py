@@ -515,6 +515,24 @@ def test_a_turbulence_varied_in_percent_is_read_as_the_field_reads_it(run_cli, w
     assert [r["error"] for r in rows] == [None, None] and rows[0]["apogee_altitude"] != rows[1]["apogee_altitude"]
 
 
+def test_a_turbulence_range_in_percent_gives_the_rows_of_the_files_with_those_percents(run_cli, write_design):
+    """"10%:45%:2" was refused "unknown unit '%'", though the warning on a bare fraction range says to write each
+    with %. Each row is now the file with that percent; % on a field that is no percentage is refused in one line."""
+    windy = ALPHA.read_text() + '\n[launch]\nwind = "4 m/s"\n'
+    code, out, err = run_cli("sweep", write_design(windy, "windy.toml"), "--vary", "launch.turbulence=10%:45%:2",
+                             "--fly", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert [r["launch.turbulence_percent"] for r in rows] == [10, 45]
+    for row, percent in zip(rows, ("10%", "45%")):
+        path = write_design(windy + f'turbulence = "{percent}"\n', "gusty.toml")
+        code, said, err = run_cli("fly", path, "--json")
+        assert code == 0, err
+        assert row["apogee_altitude"] == pytest.approx(json.loads(said)["flight"]["apogee"]["altitude"], rel=1e-9)
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=10%:45%:2", "--workers", "1")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "span is not a percentage" in err
+
+
 def test_a_wind_field_varied_in_still_air_without_fly_is_refused(run_cli):
     """Without a wind, launch.turbulence (or wind_from) varied without --fly gave rows all alike, read as "it does
     not matter"."""

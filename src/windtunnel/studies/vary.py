@@ -66,6 +66,8 @@ def _error(spec: str, message: str) -> InputError:
 TEXT_KEYS = frozenset({"name", "finish", "fin_section", "wind_profile", "shape", "separation", "ignition", "material",
                        "manufacturer", "kind", "file", "digest", "designation", "deploy"})
 
+# The fields the design reader takes a percentage of ("10%": design.turbulence_fraction), in a range as in a list
+PERCENT_KEYS = frozenset({"turbulence"})
 WHOLE_KEYS = frozenset({"count", "seed"})   # the design reader takes whole numbers only (fins, pods, lugs; gusts)
 
 
@@ -84,7 +86,7 @@ def parse(spec: str, data: dict, file: str) -> Vary:
                                f"values with commas ({','.join(p.strip() for p in text.split(':')[:2])})")
         values, numbers, unit = _words(text, spec), None, ""
     elif ":" in text:
-        values, numbers, unit = _range(text, spec, bare)
+        values, numbers, unit = _range(text, spec, bare, steps[-1][0])
     else:
         values, numbers, unit = _list(text, spec, bare)
     if numbers is not None and steps[-1][0] in WHOLE_KEYS:
@@ -317,8 +319,9 @@ def _kind(unit: str) -> str | None:
     return next((kind for kind, table in units.KINDS.items() if unit in table), None)
 
 
-def _range(text: str, spec: str, bare: str):
-    """``START:STOP:COUNT``; an end without a unit is in ``bare`` (the file's unit for the field)."""
+def _range(text: str, spec: str, bare: str, field: str = ""):
+    """``START:STOP:COUNT``; an end without a unit is in ``bare`` (the file's unit for the field); "10%:45%:8" for
+    a field in PERCENT_KEYS, each value written "15.0%" as the file takes it."""
     parts = [_unquoted(part) for part in text.split(":")]
     for part in parts[:2]:
         try:
@@ -343,7 +346,12 @@ def _range(text: str, spec: str, bare: str):
     if count == 1 and start != stop:
         raise _error(spec, "a count of 1 takes one value: give START:START:1, or a count ≥ 2")
     unit = u0 or u1
+    if unit == "%" and u0 == u1 and field in PERCENT_KEYS:   # ("10%:45%:8": refused as an unknown unit)
+        numbers = tuple(start + (stop - start) * i / (count - 1) for i in range(count - 1)) + (stop,)
+        return tuple(f"{n!r}%" for n in numbers), numbers, unit
     for u in (u0, u1):
+        if u == "%" and field not in PERCENT_KEYS:
+            raise _error(spec, f"{field} is not a percentage (% is taken by {', '.join(sorted(PERCENT_KEYS))})")
         if u and _kind(u) is None:
             known = dict.fromkeys(k for t in units.KINDS.values() for k in t)   # (a height's are a length's, and more)
             raise _error(spec, f"unknown unit {u!r} (known: {', '.join(known)})")
