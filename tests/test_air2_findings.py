@@ -120,3 +120,15 @@ def test_a_tilt_given_in_radians_is_shown_to_the_digits_it_has(run_cli):
     """--angle "0.17 rad" printed "rail 1.00 m at 9.74028° from vertical": six digits of a conversion."""
     code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--angle", "0.17 rad")
     assert code == 0 and "rail 1.00 m at 9.74° from vertical" in out, out
+
+
+def test_a_range_converted_to_the_unit_typed_is_shown_to_3_digits_rounded_inward(run_cli):
+    """--wind-height "1000 ft" printed its range 1–100 m as "(3.2808–328.08 ft)": five digits of a conversion."""
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5", "--wind-height", "1000 ft")
+    assert code == 2 and err.strip().endswith("is not the height a wind speed is measured at (3.29–328 ft)"), err
+    from windtunnel import units
+    from windtunnel.limits import RANGES
+    low, high = (units.to(b, "ft") for b in RANGES["wind_height"].bounds)
+    assert low <= 3.29 and 328 <= high   # each end inside the range: no value shown inside it is refused
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5", "--wind-height", "3.29 ft")
+    assert code == 0, err

@@ -104,7 +104,7 @@ def test_a_rail_no_unit_makes_a_rail_of_offers_every_reading_that_does_the_desig
         'is not a launch rail or rod (300–10000 mm); did you mean "10 m" or "10 ft"?')
     from test_airday_findings import _inch_design
     assert _error(run_cli, "fly", _inch_design(tmp_path), "--rail", "3").endswith(
-        'is not a launch rail or rod (11.811–393.7 in); did you mean "3 ft" or "3 m"?')
+        'is not a launch rail or rod (11.9–393 in); did you mean "3 ft" or "3 m"?')
     from windtunnel.limits import RANGES, rail_refused
     assert RANGES["rail_length"].low > 3 * 0.0254
     assert rail_refused(3, "in", "in").endswith('did you mean "3 ft" or "3 m"?')

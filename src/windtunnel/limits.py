@@ -355,7 +355,7 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
     alt = fitting_unit(number, plausible.low, plausible.high, unit, readings, prefer)
     # a height's range in the unit heights are measured in (1–100 m, not "1000–1e+05 mm"), a length's in its own
     shown = "m" if readings == HEIGHTS and unit not in HEIGHTS else unit
-    span = f"{_plain(units.to(plausible.low, shown))}–{_plain(units.to(plausible.high, shown))} {shown}"
+    span = f"{_plain(units.to(plausible.low, shown), up=True)}–{_plain(units.to(plausible.high, shown))} {shown}"
     said = [alt] if alt else []
     if readings == HEIGHTS:   # a height is measured in metres or feet alike: each that fits, the design's own first
         said = sorted((u for u in HEIGHTS if u != unit and plausible.low <= number * units.LENGTH[u] <= plausible.high),
@@ -375,10 +375,16 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
 IMPERIAL = ("in", "ft")
 
 
-def _plain(x: float) -> str:
-    """``x`` to 5 significant digits, never in exponent form (100000, not 1e+05)."""
-    from decimal import Decimal
-    return format(Decimal(f"{x:.5g}"), "f")
+def _plain(x: float, up: bool = False) -> str:
+    """A range's bound ``x`` to 3 significant digits, rounded inward (a low bound ``up``, a high one down), never in
+    exponent form (100000, not 1e+05): 1–100 m in ft is "3.29–328 ft", not "3.2808–328.08 ft", and no value said
+    inside it is refused."""
+    from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
+    d = Decimal(f"{x:.6g}")   # (a conversion's float noise off first: 0.3 m is 300 mm, not 301)
+    if d == 0:
+        return "0"
+    d = d.quantize(Decimal(1).scaleb(d.adjusted() - 2), rounding=ROUND_CEILING if up else ROUND_FLOOR)
+    return format(d.normalize(), "f")
 
 
 def rail_refused(number: float, unit: str, design_unit: str) -> str:
