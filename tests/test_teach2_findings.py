@@ -117,3 +117,13 @@ def test_a_pin_row_with_several_balances_says_what_the_model_does():
     assert said == ("leaves 0° and trims at 14°–35° (stable); further out, an unstable balance at 46°–71°; "
                     "displaced beyond the last, turns past 90° to point downstream (tail into the wind)")
     assert "moment signs" not in pv.describe("-+-+", 90.0, [[10.0], [40.0], [70.0]])
+
+
+def test_a_roll_past_a_turn_is_refused_as_a_design_s_fin_roll_is(run_cli):
+    """pivot --roll 400 was taken and printed "fins at roll 400°" while drawn and computed at 40°. A roll outside
+    the design's fin roll range (-360–360°) is now refused in one line, exit 2, as --low 100 is; its ends are
+    taken."""
+    code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--roll", "400", "--pivots", "20", "--alpha", "0:90:5")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1 and "'--roll'" in err, err
+    code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--roll", "-360", "--pivots", "20", "--alpha", "0:90:5")
+    assert code == 0 and "fins at roll -360°" in out, err

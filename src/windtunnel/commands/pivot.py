@@ -36,7 +36,8 @@ def parse_alpha_range(text: str):
 
 def coefficient_options(f):
     """--cdc, --eta, --fin-cn90, --roll: the α model's coefficients (aero/alpha.py)."""
-    f = click.option("--roll", type=AngleNotRadians(upto=2 * math.pi), metavar="DEG",
+    # (bounded as a design's fin roll: --roll 400 was printed "roll 400°" and drawn at 40°)
+    f = click.option("--roll", type=AngleNotRadians(*limits.RANGES["roll"].bounds, upto=2 * math.pi), metavar="DEG",
                      help="Fin roll angle of the whole curve, its small-α (Barrowman) and high-α terms alike, as the "
                           "side view draws it [default: the centre-of-lateral-area roll for the high-α terms, the "
                           "least stable for Barrowman's].")(f)
