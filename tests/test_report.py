@@ -197,7 +197,7 @@ def test_angle_of_attack_page(alpha, unstable):
                 else f"{g.start * 1000:.1f} mm only") in text
     # With a measured --cg the plots mark that CG, not the computed one.
     alpha_pages = [t for t, s in zip(unstable["texts"], sections(unstable["texts"])) if s == "Angle of attack"]
-    assert "CG (launch) 230 mm" in alpha_pages[0]
+    assert "CG (launch) 230.0 mm" in alpha_pages[0]   # (the tables' digits, as the legend gives it)
 
 
 def test_angle_of_attack_page_says_why_when_missing(monkeypatch):

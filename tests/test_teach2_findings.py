@@ -127,3 +127,45 @@ def test_a_roll_past_a_turn_is_refused_as_a_design_s_fin_roll_is(run_cli):
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1 and "'--roll'" in err, err
     code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--roll", "-360", "--pivots", "20", "--alpha", "0:90:5")
     assert code == 0 and "fins at roll -360°" in out, err
+
+
+NO_FINS = """\
+name = "Tube no fins"
+units = { length = "mm", mass = "g" }
+
+[[component]]
+kind = "nose"
+shape = "conical"
+length = 100
+diameter = 40
+material = "balsa"
+
+[[component]]
+kind = "body"
+length = 400
+diameter = 40
+thickness = 1
+material = "cardboard"
+"""
+
+
+def test_the_cp_plot_s_legend_gives_positions_with_the_pivot_table_s_digits(write_design):
+    """The legend read "Barrowman CP 66.67 mm" (a 100 mm cone's 2/3 of its length, :.4g) beside "274.1 mm" and the
+    table's 66.7 mm; every position in it now has the table's decimals for the unit (one for mm)."""
+    import re
+
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    import windtunnel
+    from windtunnel import pivot as pv
+    from windtunnel.present import pivot_plots
+    exp = pv.run(windtunnel.load(write_design(NO_FINS)), alpha=np.radians(np.arange(0, 91, 5)), pivots=20)
+    ax = Figure().subplots()
+    pivot_plots.draw_cp_vs_alpha(ax, exp, legend_at=(0.5, 0.1))
+    labels = ax.get_legend_handles_labels()[1]
+    assert exp.barrowman_cp == pytest.approx(2 / 3 * 0.1, rel=1e-3)
+    assert any(t.startswith("Barrowman CP") and t.endswith(" 66.7 mm") for t in labels), labels
+    positions = [m for t in labels for m in re.findall(r"(\d+(?:\.\d+)?) mm", t)]
+    assert len(positions) >= 4 and all(re.fullmatch(r"\d+\.\d", p) for p in positions), labels

@@ -60,18 +60,19 @@ def draw_cp_vs_alpha(ax, exp, legend_at=None) -> None:
     place inside is sure to be clear (the marks span the plot's width, one at its top or foot, the curve between:
     inside it hid the CG or the Barrowman CP line): ``legend_at`` its top centre (figure fractions), else below the
     plot in the axes' own (sub)figure, which a constrained layout makes room for."""
+    from .report_text import length_text   # the pivot table's digits (66.7 mm, not :.4g's 66.67 beside 274.1)
     k, unit = _scale(exp)
     s = exp.sweep
     deg = np.degrees(s.alpha)
     ax.plot(deg, s.cp * k, color="black", lw=2, label="CP(α), this model")
     for key, x in _marks(exp).items():
         label, color, style = _mark(exp, key)
-        ax.axhline(x * k, color=color, ls=style, lw=1.3, label=f"{label} {x * k:.4g} {unit}")
+        ax.axhline(x * k, color=color, ls=style, lw=1.3, label=f"{label} {length_text(x, unit)}")
     for r, marker in zip(exp.readings, "os^D"):
         if math.isfinite(r.cp):
             ax.plot(math.degrees(r.displacement), r.cp * k, marker, ms=7, mfc="white", mec="black", zorder=5,
                     clip_on=False, ls="none",
-                    label=f"pivot reading at {math.degrees(r.displacement):g}°: {r.cp * k:.4g} {unit}")
+                    label=f"pivot reading at {math.degrees(r.displacement):g}°: {length_text(r.cp, unit)}")
     # a reading past the α grid asked for (--alpha 0:45:1 with --high 90) is still the model's: shown, not cut off
     ax.set_xlim(0, max([deg[-1]] + [math.degrees(r.displacement) for r in exp.readings if math.isfinite(r.cp)]))
     ax.set_xlabel("angle of attack α (°)")
