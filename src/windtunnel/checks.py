@@ -411,8 +411,8 @@ def _on_parts(analysis, c, k: int, check: Check) -> Check:
     low = check.number - aft / c.rocket.reference_diameter
     if check.status == "pass" and aft > 0 and not low >= t.stable:
         return replace(check, status="warn", message=(
-            f"{check.message} The stack balances {units.to(aft, unit):.3g} {unit} aft of where its parts put it (--cg), "
-            f"and this margin is its parts': were those of {stages} as far off, it would be "
+            f"{check.message} The stack balances {units.to(aft, unit):.3g} {unit} aft of where its parts put it "
+            f"(--cg), and this margin is its parts': were those of {stages} as far off, it would be "
             f"{stability.margin_text(low, t)} cal, below the {t.stable:g} cal required: {how}."))
     return replace(check, message=f"{check.message} Its CG is its parts' (--cg measures the stack's alone): {how}.")
 
