@@ -1,5 +1,5 @@
 """A motor whose only file lists its delays as "0", RASP's placeholder where none is listed, and no other bundled
-file of it lists one (AMW ProX's J440-BB, 162 such bundled motors, nearly all high-power reloads) was flown and
+file of it lists one (AMW ProX's J440-BB, 159 such bundled motors, nearly all high-power reloads) was flown and
 judged as a booster: "The J440-BB-0 is a booster motor", no-go at 472 m/s; and its delay given ("J440-BB-14")
 was refused ("no bundled J440-BB offers a 14 s delay (delays: 0)"). When its charge fires is not known: the
 deployment it times is not judged (as AeroTech's S-M-L), and a delay given is taken."""
