@@ -55,6 +55,17 @@ def test_the_reasons_of_incompleteness_name_a_few_rows_of_a_long_table():
     assert wrote_line("b.csv", [{"error": "x: no such file"}], "files") == "wrote b.csv: 1 file, 1 with an error"
 
 
+def test_a_long_table_names_a_few_reasons_of_incompleteness_each_its_own():
+    # a reason with its variant's own numbers (a span read tip to tip: its margin) is one line per variant
+    rows = [{**row, "ready": "incomplete", "incomplete": f"read so, the margin is {row['min_margin_cal']:.2f} cal"}
+            for row in rows_of(["x"] * 50)]
+    text = study_table(rows, NAMES, ["span_mm"], "sweep.csv")
+    why = [line for line in text.splitlines() if line.startswith("incomplete: ")]
+    assert len(why) == 5 and text.splitlines()[-1] == "… 45 more reasons of incompleteness in sweep.csv …"
+    assert len([line for line in study_table(rows, NAMES, ["span_mm"]).splitlines()
+                if line.startswith("incomplete: ")]) == 50   # not written to a file: every reason
+
+
 def test_a_long_batch_written_to_a_file_shows_every_file_not_go():
     readies = ["go"] * 80
     for i in (7, 20, 21, 33, 50, 51, 52, 60, 61, 62, 63, 64, 65, 66):

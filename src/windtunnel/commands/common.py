@@ -605,7 +605,7 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str], written: 
         if cell is not None:
             lines.append("  ".join(c.ljust(w) for c, w in zip(cell, widths)).rstrip())
         previous = i
-    return "\n".join(lines + _why_incomplete(rows, 5 if short else None))
+    return "\n".join(lines + _why_incomplete(rows, 5 if short else None, written if short else None))
 
 
 def _shown(rows: list[dict], files: bool) -> list[int]:
@@ -628,10 +628,11 @@ def _shown(rows: list[dict], files: bool) -> list[int]:
     return at
 
 
-def _why_incomplete(rows: list[dict], at_most: int | None = None) -> list[str]:
+def _why_incomplete(rows: list[dict], at_most: int | None = None, written: str | None = None) -> list[str]:
     """Below the table, why each incomplete row is not assessed (a bare mesh's build, a part alone), once per
     reason with the files (or variants) it holds for (``at_most`` of them named, the rest counted): the table
-    shows only "incomplete"."""
+    shows only "incomplete". Of a shortened table (``written``), at most ``at_most`` reasons too: a reason with
+    its own numbers (a span read tip to tip, its margin) differs in every variant, 119 lines under a 40-row table."""
     reasons: dict[str, list[str]] = {}
     for row in rows:
         if row.get("incomplete"):
@@ -641,6 +642,10 @@ def _why_incomplete(rows: list[dict], at_most: int | None = None) -> list[str]:
         named = which if at_most is None or len(which) <= at_most else which[:at_most] + [
             f"{len(which) - at_most} more"]
         lines.append(f"incomplete: {', '.join(named)}: {why}")
+    if written is not None and at_most is not None and len(lines) > at_most:
+        more = len(lines) - at_most
+        reasons = f"{more} more reason{'s' if more > 1 else ''}"
+        lines = lines[:at_most] + [f"… {reasons} of incompleteness in {written} …"]
     return lines
 
 
