@@ -62,7 +62,8 @@ def test_the_crosswind_at_the_rails_top_is_weighed_against_the_wind_limit_at_its
     assert check["status"] == "pass" and check["value"] > 12 and "Fly only" not in check["message"], check
     assert "wind limit 8.9 m/s at 10 m, 6.3 m/s at the rail's top)." in check["message"], check
     code, out, _ = run_cli("analyze", design)   # the summary's envelope line says the limit at both heights
-    assert "(leaving the rail at 18.5 m/s, Mach 0.05; wind limit 8.9 m/s at 10 m, 6.3 m/s at the rail's top)" in out
+    assert ("(leaving the rail at 18.5 m/s, Mach 0.05; off the 5° rail, leaning 5° into the wind; wind limit 8.9 m/s "
+            "at 10 m, 6.3 m/s at the rail's top)") in out   # (the rail leans into the wind: the crosswind across it)
 
 
 INCH = ALPHA_III_APOGEE + "[launch]\nrail_length = 36\n"   # the Estes Alpha III in inches and ounces

@@ -260,3 +260,49 @@ def test_the_crosswind_s_angles_work_out_only_the_states_it_meets():
         assert set(static.kept) > before
         assert angles == (whole.alpha_limit, whole.alpha_unstable, whole.governing, whole.max_crosswind)
         assert met.to_dict() == whole.to_dict()
+
+
+def _tilted(tmp_path, launch: str):
+    """examples/alpha.toml launched from ``launch``'s [launch] table."""
+    path = tmp_path / "tilted.toml"
+    path.write_text((EXAMPLES / "alpha.toml").read_text() + f"\n[launch]\n{launch}\n")
+    return path
+
+
+def test_the_max_crosswind_off_a_tilted_rail_is_the_wind_that_meets_its_alpha_limit_there(run_cli, tmp_path):
+    """Off a 20° rail leaning downwind the α limit is met at W = V sin α / cos(α − 20°) (the air met V r − W e,
+    gust.gust_at), not V tan α across a plumb rail: 8.6 m/s at the rail's top, 12.1 at 10 m, read 9.4 and 13.3."""
+    plumb = analyze_json(run_cli, EXAMPLES / "alpha.toml")["envelope"]
+    tilt = math.radians(20)
+    for launch, beta in (("rail_angle = 20\nrail_bearing = 90", tilt),   # still air: the worst, downwind (α > 20°)
+                         ('rail_angle = 20\nrail_bearing = 90\nwind = "5 m/s"\nwind_from = 270', tilt),   # downwind
+                         ('rail_angle = 20\nrail_bearing = 90\nwind = "5 m/s"\nwind_from = 90', -tilt)):  # into it
+        env = analyze_json(run_cli, _tilted(tmp_path, launch))["envelope"]
+        v, a = env["rail_speed"], math.radians(env["alpha_limit_deg"])
+        assert a > tilt and env["alpha_limit_deg"] == pytest.approx(plumb["alpha_limit_deg"], abs=0.5)
+        assert env["max_crosswind"] == pytest.approx(v * math.sin(a) / math.cos(a - beta), rel=1e-9)
+        # the crosswind found, fed back through the gust's geometry, gives the α limit again
+        w, lean = env["max_crosswind"], math.sin(beta)
+        assert math.atan2(w * math.sqrt(1 - lean * lean), v - w * lean) == pytest.approx(a, rel=1e-9)
+        assert (env["max_crosswind"] < v * math.tan(a)) == (beta > 0)
+    code, out, _ = run_cli("analyze", _tilted(tmp_path, "rail_angle = 20\nrail_bearing = 90"))
+    assert "off the 20° rail, the wind from behind its lean (no wind direction given: the worst)" in out
+    code, out, _ = run_cli("pivot", _tilted(tmp_path, "rail_angle = 20\nrail_bearing = 90"))
+    v, a = plumb["rail_speed"], math.radians(plumb["alpha_limit_deg"])
+    assert "off the 20° rail" in out and f"max crosswind at rail exit {v * math.tan(a):.1f} m/s" not in out
+
+
+def test_no_wind_direction_takes_the_bearing_whose_air_meets_the_alpha_limit_at_the_least_wind():
+    """Below the tilt the worst lean along the wind is α itself (W = V sin α, the wind square to the air met); no
+    bearing of the wind reaches α with less, by the gust's geometry (gust.gust_at)."""
+    from windtunnel.envelope import Envelope
+    tilt, v = math.radians(20), 15.0
+    env = Envelope(np.zeros(1), 1.0, (), rail_speed=v, rail_tilt=tilt)
+    for alpha in np.radians([5.0, 12.0, 20.0, 30.0, 60.0]):
+        w = env.crosswind(alpha)
+        assert w == pytest.approx(v * math.sin(alpha) / math.cos(alpha - min(alpha, tilt)), rel=1e-12)
+        reached = [math.atan2(w * math.cos(b), v - w * math.sin(b))
+                   for b in np.arcsin(np.sin(tilt) * np.cos(np.radians(np.arange(0, 360, 0.25))))]
+        assert max(reached) == pytest.approx(alpha, abs=1e-6) and max(reached) <= alpha + 1e-9
+    plumb = Envelope(np.zeros(1), 1.0, (), rail_speed=v)
+    assert plumb.crosswind(0.3) == v * math.tan(0.3) and plumb.crosswind(math.pi / 2) == math.inf

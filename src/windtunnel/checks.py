@@ -43,7 +43,7 @@ from .aero.barrowman import barrowman, edge_bound_margin
 from .analysis import NOT_ASSESSED, assessed, changed
 from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, tilt_said,
                         turn_rolls, turn_text, turning_most)
-from .envelope import WIND_LIMIT, with_rail_exit
+from .envelope import WIND_LIMIT, rail_said, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import (as_flown, best_said, booster_passed_over, delay_offered, first_delay, first_event,
                               main_alone, main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
@@ -224,8 +224,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
             else None)
     env, aloft = analysis.envelope, envelope_aloft(rocket, day, rail_length)
     if env is not None:   # (one copy of it: with the rail exit, at its Mach, or with the wind limit alone)
-        env = with_rail_exit(env, rail.cg, rail.speed, wind_limit, at_mach(env.model, rocket, rail.mach), aloft) \
-            if rail is not None else replace(env, wind_limit=wind_limit)
+        env = with_rail_exit(env, rail.cg, rail.speed, wind_limit, at_mach(env.model, rocket, rail.mach), aloft,
+                             envelope_rail(day)) if rail is not None else replace(env, wind_limit=wind_limit)
     a = changed(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
@@ -320,6 +320,17 @@ def envelope_aloft(rocket, day, rail_length: float) -> tuple:
     given = day is not None and not day.wind.calm
     return day.wind if given else CALM, rail_top(rocket, rail_length, day.angle if day is not None else 0.0)
 
+
+def envelope_rail(day) -> tuple[float, float | None]:
+    """``envelope.with_rail_exit``'s ``rail`` of an assessment: the day's launcher tilt (rad) and the rail's lean
+    along the day's wind (gust._lean: sin(tilt)·cos(its bearing from downwind)); None in still air, where no wind
+    direction is given (the envelope then takes the wind's worst bearing)."""
+    if day is None or not day.angle:
+        return 0.0, None
+    if day.wind.calm:
+        return day.angle, None
+    (east, north), (vx, vy, _) = day.wind.downwind, day.rail_direction()
+    return day.angle, vx * east + vy * north
 
 
 def burning_at_apogee(rocket, flight, staged) -> tuple | None:
@@ -1211,13 +1222,13 @@ def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str)
         # (either height's figure read as 0.0: no wind to fly in)
         return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s{_height(env)}{_at_top(env, w)}: above it"
                                      if env.max_crosswind >= 0.05 else "In the lightest crosswind")
-                                    + f" the margin falls below {env.required:g} cal at rail exit "
+                                    + f" the margin falls below {env.required:g} cal at rail exit{rail_said(env)} "
                                     f"(α {angle}, {env.governing or 'rail exit'} CG).")
     text = "any crosswind" if not math.isfinite(w) else f"winds up to {ws} m/s{_height(env)}{_at_top(env, w)}"
     # ("α up to none up to 90°", it read)
     reach = "at every α to 90°" if env.alpha_limit is None else f"α up to {angle}"
     return ("any" if not math.isfinite(w) else f"{ws} m/s", limit,
-            f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}"
+            f"The margin stays ≥ {env.required:g} cal in {text} at rail exit{rail_said(env)} ({reach}"
             + (f"; {_limit_said(env)})." if math.isfinite(w) else ")."))
 
 

@@ -7,10 +7,11 @@ where m first falls below the required margin, and ``alpha_unstable``, where it 
 
 A crosswind W meeting the rocket at rail exit, where it is slowest (speed V), gives it α = atan(W/V) as
 it turns into the relative wind, so the largest crosswind that keeps the required margin is
-``max_crosswind = V · tan(alpha_limit)``, the CP against α of the states that wind meets there (launch and rail
-exit: ``AT_RAIL_EXIT``) taken at the rail exit's Mach (the analysis's own Mach, ``--mach``, only without a rail
-exit). The burnout state is not met there: at burnout the rocket flies at its fastest, so a crosswind gives it a
-fraction of the α it gives at rail exit (atan(W/V_burnout)), and its CG is the burnt motor's. Its margin against α
+``max_crosswind = V · tan(alpha_limit)`` (off a tilted rail V sin α / cos(α − β), ``Envelope.crosswind``), the CP
+against α of the states that wind meets there (launch and rail exit: ``AT_RAIL_EXIT``) taken at the rail exit's
+Mach (the analysis's own Mach, ``--mach``, only without a rail exit). The burnout state is not met there: at
+burnout the rocket flies at its fastest, so a crosswind gives it a fraction of the α it gives at rail exit
+(atan(W/V_burnout)), and its CG is the burnt motor's. Its margin against α
 stands as the analysis's, at ``--mach`` (as its margin at α = 0, the burnout margin, is), and takes no part in the
 crosswind, nor in ``alpha_limit``, once there is a rail exit. The usual limit for
 launching is 20 mph, 8.9 m/s (NFPA 1122; the NAR model rocket safety code, its launcher rule).
@@ -64,15 +65,20 @@ class Envelope:
     # with_rail_exit's on another model: the one the states a crosswind does not meet at rail exit (burnout) stay
     # on, analyze's at its Mach (None: ``model``)
     static_model: object = field(default=None, compare=False, repr=False)
+    # the rail's tilt from the vertical (rad) and its lean along the day's wind (gust._lean: sin of its angle from the
+    # vertical in the wind's plane, + downwind); None: no wind direction given, the wind's worst bearing is taken
+    rail_tilt: float = 0.0
+    rail_lean: float | None = None
 
     def __init__(self, alpha: np.ndarray, required: float, cgs: tuple, rail_speed: float | None = None,
                  wind_limit: float = WIND_LIMIT, model: object = None, static_model: object = None,
-                 rail_top_ratio: float = 1.0, wind_height: float = 10.0):
+                 rail_top_ratio: float = 1.0, wind_height: float = 10.0, rail_tilt: float = 0.0,
+                 rail_lean: float | None = None):
         # the fields set at once (a frozen dataclass's own __init__ sets them one by one: a sweep's every variant
         # makes two)
         self.__dict__.update(alpha=alpha, required=required, cgs=cgs, rail_speed=rail_speed, wind_limit=wind_limit,
                              model=model, static_model=static_model, rail_top_ratio=rail_top_ratio,
-                             wind_height=wind_height)
+                             wind_height=wind_height, rail_tilt=rail_tilt, rail_lean=rail_lean)
 
     # (worked out when first asked: checks.assess replaces analyze's with one at the rail exit's Mach, never asked)
     @cached_property
@@ -123,12 +129,20 @@ class Envelope:
         return self._limit[1]
 
     def crosswind(self, alpha: float | None) -> float | None:
-        """The crosswind at rail exit that gives angle of attack ``alpha``: W = V·tan α (inf when α is None)."""
+        """The crosswind at rail exit that gives angle of attack ``alpha``: W = V·tan α off a plumb rail (inf when α
+        is None), off a tilted one the smaller W of its lean (``rail_lean``; none given: the worst bearing)."""
         if self.rail_speed is None:
             return None
-        if alpha is None or alpha >= math.pi / 2:
+        if alpha is None or (alpha >= math.pi / 2 and not self.rail_tilt):
             return math.inf
-        return self.rail_speed * math.tan(alpha)
+        if not self.rail_tilt:
+            return self.rail_speed * math.tan(alpha)
+        # the air met is V r − W e (gust.gust_at): tan α = W cos β / (V − W sin β), β the rail's angle from the
+        # vertical in the wind's plane (sin β its lean), so W = V sin α / cos(α − β); over the wind's bearings the
+        # smallest is at β = min(α, tilt): downwind, or where the lean along the wind is α itself
+        beta = math.asin(self.rail_lean) if self.rail_lean is not None else min(alpha, self.rail_tilt)
+        c = math.cos(alpha - beta)
+        return self.rail_speed * math.sin(alpha) / c if c > 1e-12 else math.inf
 
     @property
     def max_crosswind(self) -> float | None:
@@ -172,7 +186,7 @@ def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: fl
 
 
 def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: float | None = None,
-                   model=None, aloft: tuple | None = None) -> Envelope:
+                   model=None, aloft: tuple | None = None, rail: tuple | None = None) -> Envelope:
     """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed
     (against ``wind_limit``, None: ``env``'s). ``model``: the CP against α at the rail exit's Mach
     (``aero.alpha.at_mach``), the launch state's then too: each of their angles is turned into a crosswind met at
@@ -181,7 +195,8 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: fl
     stand on ``env``'s model (the CP against α does not depend on the CG). Its states are worked out when asked, as
     ``env``'s are (checks.assess never asks those of analyze's ``env`` it replaces). ``aloft``: (the day's Wind, or
     one given at 10 m without one; the rail's top, m): the limit, given at its height, is compared at the rail's
-    top on its profile (None: ``env``'s)."""
+    top on its profile (None: ``env``'s). ``rail``: (its tilt, rad; its lean along the day's wind, None: not known),
+    the crosswind taken across it (``Envelope.crosswind``; None: ``env``'s)."""
     others = [pair for pair in env.cgs if pair[0] != "rail exit"]
     cgs = (*(p for p in others if p[0] == "launch"), ("rail exit", cg), *(p for p in others if p[0] != "launch"))
     new = env.model if model is None else model
@@ -190,7 +205,21 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: fl
     return type(env)(alpha=env.alpha, required=env.required, cgs=cgs, rail_speed=speed,
                      wind_limit=env.wind_limit if wind_limit is None else wind_limit, model=new,
                      static_model=None if new is env.model else env.static_model or env.model,
-                     rail_top_ratio=ratio, wind_height=height)
+                     rail_top_ratio=ratio, wind_height=height,
+                     **dict(zip(("rail_tilt", "rail_lean"), rail or (env.rail_tilt, env.rail_lean))))
+
+
+def rail_said(env: Envelope) -> str:
+    """" off the 20° rail, the wind from behind its lean (no wind direction given: the worst)": the rail the
+    crosswind is taken across, "" off a plumb one."""
+    if not env.rail_tilt:
+        return ""
+    tilt = f" off the {math.degrees(env.rail_tilt):.0f}° rail"
+    if env.rail_lean is None:
+        return f"{tilt}, the wind from behind its lean (no wind direction given: the worst)"
+    lean = math.degrees(math.asin(env.rail_lean))
+    return f"{tilt}, leaning {abs(lean):.0f}° " + ("across the wind" if abs(lean) < 0.5 else
+                                                    "downwind" if lean > 0 else "into the wind")
 
 
 def profile_ratio(wind, top: float) -> tuple[float, float]:

@@ -73,9 +73,14 @@ def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_limit_tex
     launch = Launch(rail_length=design_rail(path, rail_text, rocket.length_unit, rocket.length),
                     atmosphere=design_site(path, None, None))
     state = rail_exit(rocket, launch, launch_cg=launch_cg)   # from the design's rail, in its site's air
-    from ..checks import envelope_aloft   # (the limit, a wind at 10 m, weighed at the rail's top: as analyze's)
+    from ..checks import envelope_aloft, envelope_rail   # (the limit, a wind at 10 m, weighed at the rail's top)
+    from .fly import _conditions
+    # the design's [launch] tilt, bearing and wind: the crosswind taken across its rail and the limit at its top, as
+    # analyze's (a 20° rail leaning downwind reached its α limit at 12.1 m/s at 10 m, read 13.3 across a plumb one)
+    day = Launch.from_conditions(_conditions(path, {})) if path is not None else None
     return with_rail_exit(env, state.cg, state.speed, model=at_mach(exp.model, rocket, state.mach),
-                          aloft=envelope_aloft(rocket, None, launch.rail_length)) if state is not None else env
+                          aloft=envelope_aloft(rocket, day, launch.rail_length),
+                          rail=envelope_rail(day)) if state is not None else env
 
 
 def table(exp, env=None, notes=()) -> str:

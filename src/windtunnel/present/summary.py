@@ -8,6 +8,7 @@ from ..aero.lateral import turns_with_roll
 from ..analysis import NOT_ASSESSED, Analysis, assessed, cg_assumed
 from ..errors import printable
 from ..model import moved_by, moved_by_mass, moved_note
+from ..envelope import rail_said
 from ..stability import margin_text
 from . import spent_stage
 
@@ -79,6 +80,7 @@ def envelope_line(env, launch: str = "at launch") -> str:
         mach = getattr(env.model, "mach", None)   # (the CP against α at the rail exit's Mach: checks.assess)
         text += (f"; max crosswind at rail exit {'any' if not math.isfinite(w) else f'{w:.1f} m/s'} "
                  f"(leaving the rail at {env.rail_speed:.1f} m/s" + ("" if mach is None else f", Mach {mach:.2f}")
+                 + (f";{rail_said(env)}" if env.rail_tilt else "")
                  + f"; wind limit {env.wind_limit:.1f} m/s" + (   # (given at its height; the crosswind at the top)
                      "" if abs(env.rail_top_ratio - 1.0) < 1e-3 else
                      f" at {units.height_text(env.wind_height)}, {env.limit_at_rail_top:.1f} m/s at the rail's top")
