@@ -287,7 +287,7 @@ def test_a_meshs_worksheet_takes_the_balance_point_its_message_asks_for(run_cli,
     code, out, err = run_cli("worksheet", mesh, "-o", out_pdf, "--cg", "255 mm", "--mass", "120 g")
     assert code == 0, err
     answers = page_words(PdfReader(out_pdf).pages[-1])
-    assert "The CG ready to fly is 255 mm from the nose tip" in answers
+    assert "The CG measured is 255 mm from the nose tip" in answers
     code, out, err = run_cli("worksheet", EXAMPLES / "alpha.toml", "-o", out_pdf, "--cg", "200 mm")
     assert code == 2 and "--cg" in err and "Traceback" not in err
 
@@ -363,3 +363,24 @@ def test_a_cutout_of_a_guessed_size_says_so_on_every_sheet_and_page_one(tmp_path
     cutouts = [p for p in pages if "The cutout at 1:1, sheet" in p]
     assert cutouts and all("Not the true size unless the file's numbers are inches: the units are a guess" in p
                            for p in cutouts)
+
+
+def test_a_cg_measured_with_no_motor_in_the_design_is_not_called_the_cg_ready_to_fly(run_cli, tmp_path):
+    """A mesh with --cg "300 mm" and no motor answered "The CG ready to fly is 300 mm", and analyze warned "the burnout
+    CG follows from it, the motor burning where its mount holds it": no motor is in it, and none is known to have
+    been in when it was balanced. Both say the CG as measured, ready to fly only if balanced with its motor in."""
+    from conftest import ROOT
+    mesh = ROOT.parent / "shared" / "reference" / "realmesh" / "epr1_sestava.stl"
+    if not mesh.exists():
+        pytest.skip("the third-party mesh is not here")
+    out_pdf = tmp_path / "w.pdf"
+    code, out, err = run_cli("worksheet", mesh, "-o", out_pdf, "--cg", "255 mm", "--mass", "120 g")
+    assert code == 0, err
+    answers = page_words(PdfReader(out_pdf).pages[-1])
+    assert "ready to fly only if the rocket was balanced with its motor in" in answers, answers
+    assert "The CG ready to fly is" not in answers and "calibers as measured" in answers, answers
+    code, out, err = run_cli("analyze", mesh, "--cg", "255 mm", "--mass", "120 g")
+    assert "no motor in the design, so it is the CG ready to fly only if the rocket was balanced with its motor in" \
+        in out and "the motor burning where its mount holds it" not in out, out
+    code, out, err = run_cli("analyze", mesh, "--cg", "255 mm", "--mass", "120 g", "--motor", "C6-5")
+    assert "the motor burning where its mount holds it" in out, out   # with a motor: as before

@@ -358,6 +358,9 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
         warnings.append("launch CG is the measured value given with --cg; " + (
             "the burnout CG is not known (the mass is missing)" if rocket.mass_only
             else "the burnout CG is not known (the mass is only assumed)" if rocket.mass_assumed
+            # (no motor: none burns, and none is known to have been in when it was balanced)
+            else "no motor in the design, so it is the CG ready to fly only if the rocket was balanced with its motor "
+                 "in" if rocket.motor is None and not rocket.motors_missing and not rocket.unlit
             else "the burnout CG follows from it, the motor burning where its mount holds it"))
     if rocket.motor is None and not rocket.motors_missing and not rocket.unlit:   # (a motor not flown: its reason
         # in incomplete says so; none lit on the pad: the motor check says so)

@@ -530,7 +530,13 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
                  else " (not known once the motor has burnt out: the build is only assumed)")
         burnt = burnt if r.motor is not None else ""
         state = "ready to fly" if not without_motor(r) else launch_state(r)   # analyze's words: "without a motor"
-        pages.text(f"(b) The CG {state} is {at(cg)} from the nose tip{burnt}. "
+        # a --cg measured with no motor in the design: whether a motor was in when it was balanced is not known (a
+        # mesh with --cg 300 mm and no motor answered "The CG ready to fly is 300 mm")
+        unsure = r.motor is None and r.cg_measured and not r.motors_missing
+        state = "as measured" if unsure else state
+        burnt = (" (no motor in the design: it is the CG ready to fly only if the rocket was balanced with its motor "
+                 "in)") if unsure else burnt
+        pages.text(f"(b) The CG {'measured' if unsure else state} is {at(cg)} from the nose tip{burnt}. "
                    f"It is {at(abs(cla - cg))} {'ahead of' if cg < cla else 'behind'} the "
                    "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
                                                "says stable." if a.memo_rule_ok else
