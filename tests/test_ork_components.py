@@ -456,6 +456,30 @@ def test_a_cg_override_outside_its_component_warns(ork):
     assert not any("CG override" in w for w in load(ork(nose() + inside, name="i.ork")).warnings)
 
 
+MM_HINT = "; millimetres written as metres?"
+
+
+@pytest.mark.parametrize("where,given,hint", [("nose", "50", MM_HINT), ("nose", "5", MM_HINT), ("tube", "-2", ""),
+                                               ("stage", "250", MM_HINT)])
+def test_a_cg_override_far_outside_the_rocket_is_refused(ork, where, given, hint):
+    """A nose's <overridecg>50</overridecg> (50 mm meant) put its CG 49.6 m behind a 0.4 m rocket: "UNSTABLE — the
+    CP is 431 calibers ahead of the CG", warned only. One more than twice the rocket's length past its ends is now
+    refused in one line naming the field; within that it is flown as given, warned (the test above)."""
+    cg = f"<overridecg>{given}</overridecg>"
+    parts = (nose(extra=cg) if where == "nose" else nose()) + (
+        tube().replace("</bodytube>", cg + "</bodytube>") if where == "tube" else tube())
+    own = cg if where == "stage" else ""
+    stage = f"<stage><name>Sustainer</name>{own}<subcomponents>{parts}</subcomponents></stage>"
+    with pytest.raises(InputError) as error:
+        load(ork("", stages=stage.replace("<overridecg>", "<overridemass>0.1</overridemass><overridecg>")))
+    tag = {"nose": "nosecone 'Nose'", "tube": "bodytube 'Body'", "stage": "stage 'Sustainer'"}[where]
+    assert error.value.field == f"{tag}.overridecg"
+    assert error.value.message.startswith(f"{given} m from its fore end puts its CG ")
+    assert error.value.message.endswith(f", far outside the rocket (0–400 mm from the nose tip){hint}")
+    near = stage.replace(f">{given}<", ">0.05<" if where != "tube" else ">-0.2<")
+    assert load(ork("", stages=near, name="near.ork")).body   # flown as given
+
+
 def test_an_airframe_radius_in_millimetres_is_refused(ork):
     """<radius>12.5</radius> (millimetres written as metres) was read as a 25 m tube and a 1,351 kg rocket: refused in
     one line, as a fin thickness in millimetres is (limits "airframe_diameter")."""

@@ -171,6 +171,8 @@ def mass_and_cg(m, el, x0: float, own: list, subtree: list) -> None:
     if mass == 0.0 and (sub_mass or el.tag not in ASSEMBLY_TAGS):   # allowed, and seldom meant (a box ticked)
         m.say(f"{name_of(el)}: its mass is overridden to 0 g{' with everything inside it' if sub_mass else ''}: "
               "counted as massless, as OpenRocket counts it; untick the override if that is not what it weighs")
+    if cg is not None:
+        _cg_far_off(m, el, x0, cg)
     if cg is not None and el.tag not in ASSEMBLY_TAGS:
         _cg_outside(m, el, x0, cg)
     x_cg = None if cg is None else x0 + cg      # OpenRocket's override CG is from the component's fore end
@@ -221,6 +223,26 @@ def mass_and_cg(m, el, x0: float, own: list, subtree: list) -> None:
 # The tag of a component's length along the axis (OpenRocket's getLength()); a fin set's CG may lie past its root
 # chord (a swept tip), so it is not checked
 LENGTH_TAGS = ("length", "packedlength")
+
+
+def _cg_far_off(m, el, x0: float, cg: float) -> None:
+    """Refuse a CG override more than twice the rocket's length past its ends (``m.partial``: the body mapped, a
+    pod's in a pod): no part weighs there, and no reading of the rocket puts it there (one measured from the nose
+    tip, or the whole rocket's, lands within a length: ``_cg_outside`` warns), so it is a unit slip or a broken
+    file; a nose's <overridecg>50</overridecg> (50 mm meant) read "UNSTABLE — 431 calibers", warned only. As an
+    airframe radius or a lug in millimetres is refused (body._airframe_width, parts._guide_width)."""
+    if m.partial is None or not m.partial.body:
+        return
+    fore, aft = m.partial.body[0].x0, m.partial.body[-1].x1
+    span, x = aft - fore, x0 + cg
+    if fore - 2 * span <= x <= aft + 2 * span:
+        return
+    length = next((m.number(el, tag) for tag in LENGTH_TAGS if el.find(tag) is not None), None)
+    lo, hi = (x0, x0 + length) if length else (fore, aft)   # where the CG would be read in another unit
+    hint = "; millimetres written as metres?" if lo - 1e-6 <= x0 + cg / 1000 <= hi + 1e-6 else ""
+    where = f"{x - aft:.4g} m behind the aft end" if x > aft else f"{fore - x:.4g} m ahead of the nose tip"
+    raise m.error(el, "overridecg", f"{cg:g} m from its fore end puts its CG {where}, far outside the rocket "
+                                    f"({1000 * fore:.4g}–{1000 * aft:.4g} mm from the nose tip){hint}")
 
 
 def _cg_outside(m, el, x0: float, cg: float) -> None:
