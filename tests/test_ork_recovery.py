@@ -245,6 +245,29 @@ def test_an_unreadable_motor_delay_is_flown_plugged_as_openrocket_reads_it(tmp_p
     assert checks["deployment"]["status"] == "fail" and "none given" not in json.dumps(checks)
 
 
+@pytest.mark.parametrize("text,delay,plugged", [("NaN", None, True), ("1_0", None, True), ("5d", 5.0, False),
+                                               ("Infinity", None, True), ("-3", "refused", False),
+                                               ("-Infinity", "refused", False)])
+def test_a_motor_delay_is_parsed_as_openrockets_double_parse(tmp_path, text, delay, plugged):
+    """OpenRocket reads <delay> with Java's Double.parseDouble (MotorHandler): NaN, or text it cannot parse, is
+    "Motor delay not specified, assuming no ejection charge" (plugged), "Infinity" is PLUGGED_DELAY. Python's float
+    read "1_0" as a 10 s delay (NaN, so plugged, there) and "5d" as no number (5 s there); "-3" flew GO with a delay
+    firing 7.8 s before apogee and "-Infinity" picked the C6's 5 s: a negative delay is refused now."""
+    def edit(root):
+        for motor in root.iter("motor"):
+            if motor.findtext("delay") == "5.0":
+                motor.find("delay").text = text
+    if delay == "refused":
+        with pytest.raises(InputError, match=r"ejection delay is ≥ 0 s after burnout") as error:
+            load(_edited(tmp_path, edit))
+        assert error.value.field == "motor in 'Inner Tube'.delay"
+        return
+    rocket = load(_edited(tmp_path, edit))
+    assert rocket.motor.delay == delay and (rocket.motor.motor.delays == ("P",)) == plugged
+    said = any(f"its motor's <delay> '{text}' is no number of seconds: flown plugged" in w for w in rocket.warnings)
+    assert said == (plugged and text != "Infinity")
+
+
 def test_a_negative_mass_is_said_in_grams_and_kilograms(tmp_path):
     def edit(root):
         wadding = next(e for e in root.iter("masscomponent") if e.findtext("name") == "Wadding")

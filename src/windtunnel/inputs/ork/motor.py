@@ -3,6 +3,7 @@ the first motor to burn is the model's motor, the others fixed masses."""
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -55,15 +56,25 @@ def configurations(rocket_el) -> list[dict]:
     return out
 
 
+# Java's Double.parseDouble, which OpenRocket's MotorHandler reads a <delay> with: "NaN", "Infinity" (case as
+# written), a decimal with an optional f/d suffix; not Python's "nan", "inf" or "1_0" (ten in Python, NaN there)
+_JAVA_DOUBLE = re.compile(r"[+-]?(NaN|Infinity|(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?[fFdD]?)")
+
+
+def _java_double(raw: str) -> float:
+    """``raw`` as Double.parseDouble reads it; NaN where it throws (MotorHandler: "Illegal motor delay")."""
+    if not _JAVA_DOUBLE.fullmatch(raw):
+        return math.nan
+    return float(raw.rstrip("fFdD").replace("Infinity", "inf"))
+
+
 def read_delay(text: str | None) -> tuple[float | None, bool, str]:
     """(delay in s or None, plugged, the text if unreadable else "") of a <delay>. OpenRocket writes a plugged
-    motor's as "none" (RockSim's 100 s and more mean the same: no charge); one it cannot read as a number it
-    ignores, "assuming no ejection charge" (MotorHandler: plugged). None given: no delay, which the flight picks."""
+    motor's as "none" (RockSim's 100 s and more mean the same: no charge); one it reads as NaN ("NaN" too, or
+    text that is no number) it ignores, "Motor delay not specified, assuming no ejection charge" (MotorHandler.
+    getDelay: Motor.PLUGGED_DELAY, +Infinity, as "Infinity" is). None given: no delay, which the flight picks."""
     raw = (text or "").strip()
-    try:
-        value = float(raw)
-    except ValueError:
-        value = math.nan
+    value = _java_double(raw)
     unreadable = raw if raw and raw.lower() != "none" and math.isnan(value) else ""
     plugged = raw.lower() == "none" or bool(unreadable) or value >= PLUGGED_SECONDS
     return (None if plugged or not math.isfinite(value) else value), plugged, unreadable
@@ -175,6 +186,11 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
         m.say(f"{mount_name}: its motor's <delay> {unreadable!r} is no number of seconds: flown plugged (no ejection "
               "charge), as OpenRocket reads it (\"Illegal motor delay specified\", \"assuming no ejection charge\");"
               " give the delay in the file, or fly --delay")
+    if delay is None and not plugged and (chosen.findtext("delay") or "").strip() or (delay or 0.0) < 0:
+        # (OpenRocket fires a negative one at burnout; -Infinity read as no delay picked the C6's 5 s, GO)
+        raise InputError(m.file, f"motor in '{mount_name}'.delay", f"{(chosen.findtext('delay') or '').strip()} s: "
+                                                                   "an ejection delay is ≥ 0 s after burnout (write "
+                                                                   "none for a plugged motor)")
     digest = (chosen.findtext("digest") or "").strip().lower() or None
     motor = _by_digest(m, digest, delay, mount_name, designation) or \
         _find_motor(m, designation, maker, delay, mount_name, m.number(chosen, "length"), digest,
