@@ -109,3 +109,28 @@ def test_motors_shows_the_file_and_its_source(run_cli):
     assert (row["data_source"], row["source"].rsplit("/", 1)[-1]) == ("cert", "AeroTech_H123.eng")
     code, out, _ = run_cli("motors", "WECO", "--json")      # OpenRocket's hand-added files state no source
     assert code == 0 and {r["data_source"] for r in json.loads(out)["motors"]} == {None}
+
+
+def _archive_of(folder, files: dict):
+    folder.mkdir()
+    with zipfile.ZipFile(folder / motor_catalogue.ARCHIVE, "w") as z:
+        for name, text in files.items():
+            z.writestr(name, text)
+    return folder
+
+
+def test_a_designation_with_its_diameter_after_it_is_one_motor(tmp_path):
+    """thrustcurve.org's Contrail_J242.eng ("J242") and Contrail_J242.rse ("J242 (38)", 38 mm: the same curve, maker
+    and size) were listed as two motors. A trailing "(NN)" that is the motor's diameter in mm is its name no more:
+    one entry, the .rse's curve with its mass and plugged delay; "J242 (38)" still finds it. A "(NN)" that is not
+    its diameter names another motor."""
+    eng, rse = _archive_text("Contrail_J242.eng"), _archive_text("Contrail_J242.rse")
+    (m,) = motor_catalogue.build(_archive_of(tmp_path / "both", {"Contrail_J242.eng": eng, "Contrail_J242.rse": rse}))
+    assert (m.designation, m.delays, round(m.diameter * 1000)) == ("J242", ("P",), 38)
+    assert m.source.endswith("/Contrail_J242.rse")
+    other = rse.replace('code="J242 (38)"', 'code="J242 (54)"')
+    built = motor_catalogue.build(_archive_of(tmp_path / "apart", {"Contrail_J242.eng": eng, "J242_54.rse": other}))
+    assert sorted(b.designation for b in built) == ["J242", "J242 (54)"]
+    for name in ("J242", "J242 (38)", "Contrail J242(38)"):   # the bundled catalogue: listed once, found by either
+        assert motors.find(name)[0].source.endswith("/Contrail_J242.rse")
+    assert [m.designation for m in motors.search("J242")] == ["J242"]

@@ -34,7 +34,7 @@ from .delays import merged
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
 INDEX = "00INDEX.txt"   # in the archive: each file's maker, designation, format and data source
-FORMAT = 12         # bump when the cached structure, or how a file is read, changes
+FORMAT = 13         # bump when the cached structure, or how a file is read, changes
 
 # The order of the files' present ranks within one data source.
 RSE, SINGLE, ARCHIVE_ENG, IN_DATABASE = 0, 1, 2, 3
@@ -218,6 +218,7 @@ def _sources(folder: Path, refused: list):
     """(rank, label, motors) of every bundled file: lower rank is preferred within one data source; each
     motor carries the ``data_source`` of its curve (``AUTHORITY``). The motors the readers refuse (a mass no
     motor has, a wrong time) are left out, (designation, InputError) added to ``refused``."""
+    from .motor_names import without_diameter
     from .motors import parse_eng
     from .rse import parse_rse
     from ..errors import InputError
@@ -228,7 +229,9 @@ def _sources(folder: Path, refused: list):
                 parse_eng(data.decode("utf-8", errors="replace"), label, strict=False, refused=refused)
         except InputError:
             return None      # a file with no motor the readers take: each refusal is in ``refused``
-        return rank, label, [replace(m, data_source=source) for m in found]
+        # (one motor, one name: "J242 (38)" is the J242 of 38 mm, merged with its other files by ``identity``)
+        return rank, label, [replace(m, data_source=source, designation=without_diameter(m.designation, m.diameter))
+                             for m in found]
 
     out = []
     archive = folder / ARCHIVE

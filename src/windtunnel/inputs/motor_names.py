@@ -98,6 +98,24 @@ _IMPULSE_FIRST = re.compile(r"^\d+[- ]?(?=(?:1/\d+)?[A-O]\d)", re.IGNORECASE)
 _ADJUSTABLE = re.compile(r"-\d+A$", re.IGNORECASE)
 
 
+# A RockSim file may write the motor's diameter in mm after its designation: thrustcurve.org's Contrail_J242.rse
+# is "J242 (38)", the 38 mm J242 of its Contrail_J242.eng (same curve, maker and size). Another "(NN)" is kept.
+_DIAMETER_AFTER = re.compile(r"\s*\(\s*(\d+)\s*\)\s*$")
+
+
+def without_diameter(designation: str, diameter: float) -> str:
+    """``designation`` without a trailing "(NN)" that is its motor's ``diameter`` (m) in mm: "J242 (38)" → "J242"."""
+    found = _DIAMETER_AFTER.search(designation)
+    if found is None or found.start() == 0 or int(found.group(1)) != round(diameter * 1000):
+        return designation
+    return designation[:found.start()]
+
+
+def with_diameter(base: str, diameter: float) -> str:
+    """The name ``without_diameter`` reads as ``base``: "J242(38)" (spaces left out, as ``motors.of_base`` looks up)."""
+    return f"{base}({round(diameter * 1000)})"
+
+
 def aliases(base: str) -> list[str]:
     """Other names a library designation (without its delay) answers to: without Cesaroni's total impulse in
     front and without an adjustable delay printed in it ("2377-K711-WH-18A": K711-WH-18A, K711-WH,

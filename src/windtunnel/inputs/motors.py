@@ -391,12 +391,14 @@ def library() -> tuple[Motor, ...]:
 def _by_base() -> dict[str, tuple[Motor, ...]]:
     """The library's motors by designation without its delay, upper case ("C6"), in library order: ``find``
     looks a design's motor up in every sweep variant, so the ~1,300 designations are split once."""
-    from .motor_names import aliases
+    from .motor_names import aliases, with_diameter
     index: dict[str, list[Motor]] = {}
     for m in library():   # (spaces left out, as ``of_base`` looks them up: Quest's "Micro Maxx", "232 H123-14A")
         index.setdefault(split_designation(m.designation)[0].upper().replace(" ", ""), []).append(m)
     for m in library():   # then the shorter names (motor_names.aliases), after every motor of that exact name
-        for alias in aliases(split_designation(m.designation)[0].upper()):
+        base = split_designation(m.designation)[0].upper()
+        # (and the name with its diameter after it, as a RockSim file writes it: "J242 (38)", motor_names)
+        for alias in aliases(base) + [with_diameter(base, m.diameter)]:
             index.setdefault(alias.replace(" ", ""), []).append(m)
     return {base: tuple(found) for base, found in index.items()}
 
