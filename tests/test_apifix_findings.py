@@ -58,7 +58,7 @@ def test_every_api_argument_is_held_to_its_command_s_option_in_one_input_error(t
               "displacements[1]: 100.0 is not in the range 0.0<x<=90.0."),
              (lambda: windtunnel.pivot(ALPHA, alpha=[0.0, 3.0]), "alpha: the α grid rises from 0"),
              (lambda: windtunnel.demo(ALPHA, gif, fps=float("nan")), "fps: nan is not a finite number."),
-             (lambda: windtunnel.demo(ALPHA, gif, speed=0), "speed: 0.0 is not in the range 0.1<=x<=100.0."),
+             (lambda: windtunnel.demo(ALPHA, gif, speed=0), "speed: 0 m/s is outside 0.1–100 m/s"),   # demo --speed's
              (lambda: windtunnel.report(ALPHA, tmp_path / "r.pdf", paper="a3"), "paper: 'a3' is not one of"),
              (lambda: windtunnel.export(ALPHA, tmp_path / "a.stl", unit="furlong"), "unit: 'furlong' is not one of"),
              (lambda: windtunnel.load("meshes/alpha.stl", units="furlong"),

@@ -354,3 +354,21 @@ def test_a_long_name_is_cut_short_not_the_title_off_the_frame(exp, monkeypatch, 
     assert text.startswith("The Saint Aloysius") and "…" in text, text
     assert text.endswith("on a pivot in a 10 m/s airstream, released at 15°"), text
     assert measured_width(text, size) < room, (measured_width(text, size), room)
+
+
+def test_the_demo_speed_takes_a_unit_as_flys_wind_does(run_cli, tmp_path, monkeypatch):
+    """demo --speed was a bare float ("Airspeed, m/s"): "20 mph" was refused, unlike fly's --wind. It takes a unit
+    now ("20 mph", "36 km/h", bare m/s) and the airstream flown and titled is its m/s."""
+    flown = []
+    render = animate.render
+    monkeypatch.setattr(animate, "render", lambda *a, **kw: flown.append((kw["speed"], kw["speed_said"]))
+                        or render(*a, **kw))
+    for given in ("200 mph", "89.408", "36 km/h", "10 m/s"):
+        code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", tmp_path / "d.gif", "--duration", "0.1",
+                                 "--fps", "10", "--dpi", "30", "--speed", given)
+        assert code == 0, err
+        assert ("Mach 0.26" in out) == (given in ("200 mph", "89.408"))   # the airstream's Mach, 89.4 m/s
+    assert [s for s, _ in flown] == pytest.approx([89.408, 89.408, 10.0, 10.0])
+    assert [said for _, said in flown] == ["200 mph", "", "36 km/h", ""]   # titled "200 mph (89.4 m/s)"
+    code, _, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", tmp_path / "e.gif", "--speed", "250 mph")
+    assert code == 2 and "--speed: " in err and "outside 0.1–100 m/s (a demo wind tunnel's airspeed)" in err

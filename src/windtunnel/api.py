@@ -285,11 +285,13 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
     from .present import animate
     from .refusals import no_body, no_swing, refuse
 
-    from .api_args import flag, option
+    from . import limits
+    from .api_args import flag, option, real
     from .api_launch import number
-    start_deg, speed, duration, fps, dpi = (option("demo", name, value, field) for name, value, field in (
-        ("start", start_deg, "start_deg"), ("speed", speed, "speed"), ("duration", duration, "duration"),
-        ("fps", fps, "fps"), ("dpi", dpi, "dpi")))   # as demo's --from, --speed, --duration, --fps, --dpi
+    start_deg, duration, fps, dpi = (option("demo", name, value, field) for name, value, field in (
+        ("start", start_deg, "start_deg"), ("duration", duration, "duration"),
+        ("fps", fps, "fps"), ("dpi", dpi, "dpi")))   # as demo's --from, --duration, --fps, --dpi
+    speed = limits.check("tunnel_speed", real(speed, "speed", "a number in m/s"), "", "speed")   # as --speed's m/s
     free_flight, mach = flag(free_flight, "free_flight"), number(mach, "mach", "mach")
     rocket = _rocket(design)
     refuse(no_body(rocket, "demo"), rocket.source)

@@ -147,6 +147,9 @@ RANGES: dict[str, Range] = {
     # "Wall settings" page: "three walls of 0,35mm"), 0.42-0.48 mm as most slicers do (M. Harrison, "Demystifying
     # thin walls", 2018): the floor is 0.35 mm. At 0.5 mm (1/50 in G10) a 0.4 mm fin ruled millimetres out and
     # a 270 mm rocket was read as 2.7 m in cm; a 3 mm fin read as 0.3 mm stays ruled out ...
+    # demo's airstream (--speed): a fan's breeze to a fast wind tunnel's; slower the pivot's swing outlasts any
+    # animation (the lower bound keeps it from hanging: tests/test_hostile_input.py)
+    "tunnel_speed": Range(0.1, 100.0, "m/s", "a demo wind tunnel's airspeed"),
     "usual_fin_thickness": Range(0.00035, 0.0127, "m", "a model rocket fin's usual thickness"),
     # A printed wall (--wall): from one line of the finest nozzle sold (0.15 mm, E3D's V6 range 0.15-0.80 mm; the
     # finest Prusa sells is 0.25 mm), under half of it allowed, to 20 mm (25 lines of a 0.8 mm nozzle: a part that

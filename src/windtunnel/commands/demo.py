@@ -6,8 +6,9 @@ import math
 
 import click
 
+from ..units import split as split_unit
 from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options,
-                     load_input, mach_option, needs_a_body, refused)
+                     load_input, mach_option, needs_a_body, parse_speed, refused)
 from .pivot import coefficient_options, coefficients_from
 
 
@@ -20,8 +21,8 @@ from .pivot import coefficient_options, coefficients_from
                    "[default: the memo's three: ahead of both CPs, at the low-α CP, behind both].")
 @click.option("--from", "start", type=AngleNotRadians(0.0, 90.0, min_open=True), default=15.0,
               show_default=True, metavar="DEG", help="Displacement at release, degrees.")
-@click.option("--speed", type=Finite(0.1, 100.0), default=10.0, show_default=True,
-              help="Airspeed, m/s.")
+@click.option("--speed", "speed_text", metavar="SPEED", default="10 m/s", show_default=True,
+              help='Airspeed, e.g. "10 m/s", "20 mph", "36 km/h" (a bare number is m/s; 0.1–100 m/s).')
 @click.option("--duration", type=Finite(min=0, min_open=True, max=120), default=8.0, show_default=True,
               help="Length of the animation, s.")
 @click.option("--fps", type=Finite(min=1, max=60), default=15.0, show_default=True,
@@ -37,13 +38,16 @@ from .pivot import coefficient_options, coefficients_from
                    "and 15 °C to 2 decimals: 0.03 at 10 m/s].")
 @coefficient_options
 @input_options
-def command(design, output, pivots, start, speed, duration, fps, dpi, free_flight, cg_text, mach, cdc, eta, fin_cn90,
-            roll, units, axis, nose, material, density, wall, infill, mass_text, extras, stage, config):
+def command(design, output, pivots, start, speed_text, duration, fps, dpi, free_flight, cg_text, mach, cdc, eta,
+            fin_cn90, roll, units, axis, nose, material, density, wall, infill, mass_text, extras, stage, config):
     """Animate DESIGN on its pivot in the airstream (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..errors import InputError
     from ..pivot import run
     from ..present import animate
 
+    speed = parse_speed(speed_text, "--speed", "tunnel_speed")   # as fly's --wind: "20 mph" (bare: m/s)
+    number, unit = split_unit(speed_text, "m/s")   # (``units`` is --units here)
+    speed_said = "" if unit == "m/s" else f"{number:g} {unit}"   # titled as given, with its m/s
     path, rocket = load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage,
                               config)
     needs_a_body(path, rocket, "demo")
@@ -75,8 +79,8 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
             tunnels.append(animate.free_flight_tunnel(exp))
     else:
         tunnels = animate.memo_tunnels(exp, displacement, free_flight)
-    demo = animate.render(exp, tunnels, output, displacement=displacement, speed=speed, duration=duration,
-                          fps=fps, dpi=dpi)
+    demo = animate.render(exp, tunnels, output, displacement=displacement, speed=speed, speed_said=speed_said,
+                          duration=duration, fps=fps, dpi=dpi)
     if rocket.incomplete:     # as pivot and fly say it: the model as it is (its free-flight CG assumed, say)
         from ..errors import printable
         click.echo(f"incomplete — the demo of this model {as_it_is(rocket)}: "

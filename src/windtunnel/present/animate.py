@@ -176,8 +176,9 @@ def _balance_note(exp, tunnel: Tunnel, displacement: float, outcome: str) -> str
 
 
 def render(exp, tunnels, path, displacement: float = math.radians(15), speed: float = 10.0,
-           duration: float = 8.0, fps: float = 15.0, dpi: int = 100, blit: bool = True) -> Demo:
-    """Simulate and draw the tunnels, and write ``path`` (.gif, or .mp4 with ffmpeg).
+           duration: float = 8.0, fps: float = 15.0, dpi: int = 100, blit: bool = True, speed_said: str = "") -> Demo:
+    """Simulate and draw the tunnels, and write ``path`` (.gif, or .mp4 with ffmpeg); ``speed_said``: the airspeed
+    as given in another unit ("20 mph"), titled with its m/s.
 
     At the default 100 dpi three tunnels make a 1280-pixel-wide picture whose smallest text is 19 px (to
     be projected). The angle is the integrated one, unwrapped (it is never folded into 0–180°).
@@ -231,7 +232,8 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     fig.subplots_adjust(left=0.012, right=0.988, bottom=0.085, top=0.745, wspace=0.05)
     part = "" if exp.rocket.cp_assessed else \
         f" ({exp.rocket.incomplete[0].split(':')[0]}: not a whole rocket)"   # as the terminal says it
-    fig.suptitle(fitted_title(exp.rocket.name, f"{part} on a pivot in a {speed:g} m/s airstream, released at "
+    airstream = f"{speed_said} ({speed:.3g} m/s)" if speed_said else f"{speed:g} m/s"
+    fig.suptitle(fitted_title(exp.rocket.name, f"{part} on a pivot in a {airstream} airstream, released at "
                               f"{start_deg:g}°", 0.97 * width * 25.4, TEXT_PT + 2), fontsize=TEXT_PT + 2)
     keys = [Line2D([], [], ls="none", marker=">", color=FLOW_COLOUR, ms=10, label="airflow"),
             Line2D([], [], ls="none", marker="o", ms=PIVOT_MS, mfc="none", mec=PIVOT_COLOUR, mew=PIVOT_MEW,
