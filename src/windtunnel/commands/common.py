@@ -63,18 +63,24 @@ class AngleNotRadians(Degrees):
 
     def convert(self, value, param, ctx):
         angle = super().convert(value, param, ctx)
-        if isinstance(value, str):
-            try:
-                bare = float(value.strip())
-            except ValueError:   # (it had a unit: said what it is)
-                return angle
-            if units.bare_radians(bare, self.upto):
-                # as typed: demo's --from is the parameter ``start``
-                name = next((o for o in getattr(param, "opts", ()) if o.startswith("--")), "the angle")
-                click.echo(f"windtunnel: warning: {name} {bare:g} reads as radians ({bare:g} rad = "
-                           f"{math.degrees(bare):.4g}°), but {name} is in degrees: taken as {bare:g}°; give "
-                           f"{name} {math.degrees(bare):.3g} if that is meant (\"{bare:g} deg\" keeps it)", err=True)
+        bare = _bare(value)
+        if bare is not None and units.bare_radians(bare, self.upto):
+            # as typed: demo's --from is the parameter ``start``
+            name = next((o for o in getattr(param, "opts", ()) if o.startswith("--")), "the angle")
+            click.echo(f"windtunnel: warning: {name} {bare:g} reads as radians ({bare:g} rad = "
+                       f"{math.degrees(bare):.4g}°), but {name} is in degrees: taken as {bare:g}°; give "
+                       f"{name} {math.degrees(bare):.3g} if that is meant (\"{bare:g} deg\" keeps it)", err=True)
         return angle
+
+
+def _bare(value) -> float | None:
+    """An angle option's value typed as a bare number, else None (it had a unit: said what it is)."""
+    if not isinstance(value, str):
+        return None
+    try:
+        return float(value.strip())
+    except ValueError:
+        return None
 
 
 def radians_as_degrees(start: float, stop: float, step: float, option: str, typed: str) -> str | None:
@@ -92,15 +98,10 @@ class Tilt(Degrees):
     (``limits.radian_tilt_note``: --angle 0.17 flew at 0.17°, not the 9.7° of 0.17 rad, without a word)."""
 
     def convert(self, value, param, ctx):
+        from ..limits import radian_tilt_note
         angle = super().convert(value, param, ctx)
-        if isinstance(value, str):
-            from ..limits import radian_tilt_note
-            try:
-                bare = float(value.strip())
-            except ValueError:   # (it had a unit: said what it is)
-                bare = None
-            if (note := radian_tilt_note(bare, f"--{param.name}" if param is not None else "the angle")):
-                click.echo(f"windtunnel: warning: {note}", err=True)
+        if (note := radian_tilt_note(_bare(value), f"--{param.name}" if param is not None else "the angle")):
+            click.echo(f"windtunnel: warning: {note}", err=True)
         return angle
 
 
