@@ -403,6 +403,99 @@ def test_an_upper_stage_s_margin_resting_on_a_subsonic_leading_edge_s_strip_lift
     assert row.status == "warn" and "0.40 cal, below the 1 cal required" in row.message and seen, row
 
 
+_SS_TWO_STAGE = """name = "SS two-stage 54"
+units = { length = "mm", mass = "g" }
+[[stage]]
+name = "sustainer"
+ignition = "burnout"
+ignition_delay = 0.5
+[[stage.component]]
+kind = "nose"
+shape = "vonkarman"
+length = 285
+diameter = 57.5
+thickness = 2
+material = "fibreglass"
+[[stage.component]]
+kind = "body"
+length = 660
+diameter = 57.5
+thickness = 1.7
+material = "fibreglass"
+[[stage.fins]]
+count = 4
+root_chord = 220
+tip_chord = 10
+span = 60
+sweep = 210
+thickness = 3
+material = "fibreglass"
+[[stage.mass]]
+name = "avionics and recovery"
+mass = 220
+position = 330
+[stage.motor]
+designation = "J540R-P"
+[stage.recovery]
+kind = "parachute"
+diameter = 1200
+cd = 0.8
+[[stage]]
+name = "booster"
+separation = "burnout"
+[[stage.component]]
+kind = "body"
+length = 450
+diameter = 57.5
+thickness = 1.7
+material = "fibreglass"
+[[stage.fins]]
+count = 4
+root_chord = 180
+tip_chord = 60
+span = 85
+sweep = 120
+thickness = 3.2
+material = "fibreglass"
+[stage.motor]
+designation = "K1100T-P"
+[stage.recovery]
+kind = "parachute"
+diameter = 900
+cd = 0.8
+"""
+
+
+def test_a_staged_fly_bounds_the_stack_s_supersonic_first_burn_on_a_subsonic_edge_as_analyze_does(
+        tmp_path, run_cli, monkeypatch):
+    """A staged fly said the subsonic-edge warning only of its last upper stage's own flight (results.py): the
+    stack's first burn (a K1100T stack to Mach 1.20, booster fins swept 55°, M cos Λ 0.69) and a middle stage's,
+    flown as tracks with no Flight of their own, were not bounded, where analyze's margin_max_mach and
+    margin_stage_k are. Now each configuration flown to a separation past Mach 1 is (the bound faked below the
+    required margin: this stack's own is 3.6 cal)."""
+    import json
+    from windtunnel import checks
+    from windtunnel.flight import max_mach
+
+    def bound(rocket, mach, cg):
+        return (0.4, rocket.fins[0], 0.69, 55.0) if mach > 1.0 else None
+    monkeypatch.setattr(max_mach, "edge_bound_margin", bound)
+    monkeypatch.setattr(checks, "edge_bound_margin", bound)
+    (tmp_path / "ss.toml").write_text(_SS_TWO_STAGE)
+    code, out, err = run_cli("analyze", tmp_path / "ss.toml", "--json")
+    row = next(c for c in json.loads(out)["checks"] if c["name"] == "margin_max_mach")
+    assert row["status"] == "warn" and "0.40 cal, below the 1 cal required" in row["message"], row
+    code, out, err = run_cli("fly", tmp_path / "ss.toml", "--json")
+    assert code == 0, err
+    said = json.loads(out)["flight"]["warnings"]
+    stack = [w for w in said if w.startswith("the stack's first burn: margin at max Mach (Mach 1.")]
+    assert len(stack) == 1 and "0.40 cal with that lift, below the 1 cal required" in stack[0], said
+    assert any(w.startswith("margin at max Mach (Mach 2.") for w in said), said   # the sustainer's own, as before
+    monkeypatch.setattr(max_mach, "edge_bound_margin", lambda rocket, mach, cg: None)
+    code, out, err = run_cli("fly", tmp_path / "ss.toml", "--json")
+    assert not any("subsonic leading edge" in w for w in json.loads(out)["flight"]["warnings"])
+
+
 def test_the_subsonic_edge_warning_names_fins_aft_of_the_cg_not_a_canard_ahead_of_it():
     """The bound takes only the fins aft of the CG, but its warning named the first fin set with a subsonic leading
     edge: a swept canard ahead of the CG, whose lift lowers no margin, was named for the tail fins' doubt."""

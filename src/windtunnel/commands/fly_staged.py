@@ -148,10 +148,43 @@ def upper_margin_warnings(phases, staged, launch) -> list[str]:
     return said
 
 
+def phase_edge_warnings(phases, staged, launch) -> list[str]:
+    """The subsonic-edge warning (max_mach.edge_bound_line, as single-stage fly and the last upper stage's own
+    flight say it) at the max Mach and max q of each configuration flown to a separation: the stack's first burn
+    and each middle upper stage's, whose samples (``Phase.track``) have no Flight of their own to say it (analyze
+    bounds them: margin_max_mach, margin_stage_k). Their Mach is the airspeed through the day's wind over the speed
+    of sound at their altitude; their times on their own motor's clock, as ``cg_at`` takes them."""
+    import numpy as np
+    from ..flight.max_mach import edge_bound_line, peaks
+    said = []
+    for k, p in enumerate(staged.phases):
+        rocket = phases[k]
+        tr = p.track
+        if rocket.incomplete or rocket.motor is None or tr is None or len(tr.t) < 2:
+            continue
+        since = tr.t >= (p.rail_exit_time if p.rail_exit_time is not None else tr.t[0])   # (off the rail: results.py)
+        wind = [launch.wind.mean(float(z)) if launch.wind is not None else (0.0, 0.0, 0.0) for z in tr.z[since]]
+        w = np.array(wind, dtype=float).reshape(-1, 3)
+        air = np.sqrt((tr.vx[since] - w[:, 0]) ** 2 + (tr.vy[since] - w[:, 1]) ** 2 + (tr.vz[since] - w[:, 2]) ** 2)
+        rho, sound, _ = launch.atmosphere.fast_array(tr.z[since])
+        mach = air / sound
+        if len(mach) == 0 or mach.max() <= 1.0:   # (a leading edge is subsonic only past Mach 1)
+            continue
+        try:
+            at_mach, at_q = peaks(rocket, tr.t[since] - p.ignition, mach, air, tr.z[since], 0.5 * rho * air ** 2)
+        except ValueError:   # the CP there not covered: the flight's own words say so
+            continue
+        who = "the stack's first burn" if k == 0 else f"the {p.stage or f'stage {len(phases) - k}'}'s burn"
+        said += [f"{who}: {line}" for pt in ((at_mach,) if at_q.time == at_mach.time else (at_mach, at_q))
+                 if (line := edge_bound_line(rocket, pt)) is not None]
+    return said
+
+
 def _with_upper_margins(phases, staged, launch):
-    """The staged flight, each upper stage's margin at its ignition said first (``upper_margin_warnings``)."""
+    """The staged flight, each upper stage's margin at its ignition said first (``upper_margin_warnings``), and
+    each configuration's flown to a separation past Mach 1 on a subsonic leading edge (``phase_edge_warnings``)."""
     import dataclasses
-    said = upper_margin_warnings(phases, staged, launch)
+    said = upper_margin_warnings(phases, staged, launch) + phase_edge_warnings(phases, staged, launch)
     if not said:
         return staged
     return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,
