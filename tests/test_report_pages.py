@@ -58,7 +58,7 @@ def test_the_sign_off_names_the_rocket_every_input_file_and_its_hash():
 
 
 def _sign_off_hint(fig) -> str:
-    row = next(t for t in fig.texts if t.get_text() == "Measured CG, ready to fly with motor")
+    row = next(t for t in fig.texts if t.get_text().startswith("Measured CG"))
     return next(t.get_text() for t in fig.texts if t is not row and abs(t.get_position()[1] - row.get_position()[1])
                 < 1e-6 and t.get_text() not in ("", "date"))
 
@@ -80,6 +80,8 @@ def test_a_cg_predicted_without_a_motor_says_so_beside_the_blank_for_it_ready_to
     assert rocket.motor is None
     [fig] = page_one(run(rocket))
     assert _sign_off_hint(fig) == f"predicted {windtunnel.analyze(rocket).launch.cg * 1000:.1f} mm without a motor"
+    labels = [t.get_text() for t in fig.texts]
+    assert "Measured CG, without a motor" in labels and "Measured CG, ready to fly with motor" not in labels
     measured = run(rocket, cg_text="200 mm")
     assert stability.launch_state(measured.rocket) == "at launch" and "at launch" in measured.reason
 

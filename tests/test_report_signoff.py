@@ -110,6 +110,26 @@ def test_a_report_without_a_motor_has_its_sign_off_on_page_1(tmp_path, design, p
     assert "without a motor" in texts[0]
 
 
+@pytest.mark.parametrize("design", ["dom_rocket_seated.stl", "epr1_sestava.stl"])
+def test_a_sign_off_with_no_motor_in_the_design_claims_none(tmp_path, design):
+    """A mesh with --cg "300 mm", --mass "143 g" and no motor: its sign-off row read "Measured CG, ready to fly with
+    motor" beside "given 300.0 mm (--cg)" (the worksheet and analyze stopped saying so, 943ecb3d). It now reads
+    "Measured CG (no motor in the design)"; with a motor, as before."""
+    path = REALMESH / design
+    if not path.is_file():
+        pytest.skip(f"no {path}")
+    out = tmp_path / "r.pdf"
+    for motor, words in (((), "Measured CG (no motor in the design)"),
+                         (("--motor", "C6-5"), "Measured CG, ready to fly with motor")):
+        main(["report", str(path), "--cg", "300 mm", "--mass", "143 g", *motor, "-o", str(out)])
+        signed = " ".join(pypdf.PdfReader(out).pages[int("sign-off) on page 2" in page1(out))].extract_text().split())
+        assert words in signed and ("with motor" in signed) == bool(motor), signed
+
+
+def page1(out) -> str:
+    return " ".join(pypdf.PdfReader(out).pages[0].extract_text().split())
+
+
 def test_a_sign_off_on_its_own_page_names_what_it_signs():
     """When page 1 is full: page 1 says where the sign-off went, and its page names the rocket, the report's
     time and the source (a loose page must not be signable for another rocket)."""

@@ -542,7 +542,12 @@ def sign_off(pages: Pages, a: Analysis, which: str, first: int | None = None) ->
     else:
         remarks = min(MAX_REMARKS, int((pages.bottom - height - SIGN_OFF_GAP - pages.y) // SIGN_OFF_ROW))
         pages.y = pages.bottom - height - remarks * SIGN_OFF_ROW
-    rows = ([("Measured CG, ready to fly with motor", predicted, False), ("Swing test or other check", "", False)]
+    # no motor in the design: no claim of one (a mesh with --cg and no motor read "ready to fly with motor"); the
+    # blank is for the CG its hint names: without a motor, or as measured for --cg (the worksheet's words)
+    none = a.rocket.motor is None and not a.rocket.motors_missing and not a.rocket.unlit
+    measured = ("Measured CG (no motor in the design)" if none and a.rocket.cg_measured
+                else f"Measured CG, {state}" if none else "Measured CG, ready to fly with motor")
+    rows = ([(measured, predicted, False), ("Swing test or other check", "", False)]
             + [("Remarks" if i == 0 else "", "", False) for i in range(remarks)]
             + [("Checked by", "", True)])                 # the last row also has a date field
     pages.text("Range safety check (fill in by hand)", size=8.5, weight="bold", after=0.3)
