@@ -387,3 +387,24 @@ def test_the_mach_page_says_the_one_reason_there_is_no_flight(tmp_path, run_cli,
     mach = next(t for t in pages if "CNα, CP and the margins against Mach" in t)
     said = mach[mach.index("In flight"):]
     assert want in said and not any(w in said for w in ("not computed", "never leaves", "not covered")), said
+
+
+@pytest.mark.parametrize("launch", ["", "rail_angle = 20\nrail_bearing = 90",
+                                    'rail_angle = 20\nrail_bearing = 90\nwind = "5 m/s"\nwind_from = 90'])
+def test_the_envelope_plots_crosswind_scale_meets_the_alpha_limit_at_the_max_crosswind(tmp_path, launch):
+    """Off alpha.toml's 20° rail leaning downwind the top scale stayed V·tan α: 9.4 m/s at the α limit's line, the
+    label above it "max 8.6" (Envelope.crosswind, V sin α / cos(α − β)). The scale now is Envelope.crosswind, so
+    the two agree at the line (leaning into the wind too); a plumb rail's scale is V·tan α, as before."""
+    path = tmp_path / "tilted.toml"
+    path.write_text((EXAMPLES / "alpha.toml").read_text() + (f"\n[launch]\n{launch}\n" if launch else ""))
+    a = run(windtunnel.load(path), design=path)   # (the design's [launch] tilt and wind, as the report reads them)
+    env = a.envelope
+    assert bool(env.rail_tilt) == bool(launch) and math.isfinite(env.max_crosswind)
+    [fig, *_] = page_one(a)
+    ax = next(ax for ax in fig.axes if any("cal required" in t.get_text() for t in ax.texts))
+    [top] = ax.child_axes
+    assert f"max {env.max_crosswind:.1f}" in top.get_xlabel()
+    at_line = ax.transData.transform((math.degrees(env.alpha_limit), 0.0))[0]
+    assert top.transData.transform((env.max_crosswind, 0.0))[0] == pytest.approx(at_line, abs=0.5)   # pixels
+    plumb = env.rail_speed * math.tan(env.alpha_limit)
+    assert (abs(top.transData.transform((plumb, 0.0))[0] - at_line) < 0.5) == (not launch)

@@ -13,8 +13,8 @@ STATE_STYLE = {"launch": ("-", 1.0), "rail exit": ("--", 1.0), "burnout": ("-", 
 
 def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
     """Margin (calibers) against α for each state, the required-margin line, the limit angle and, with a rail
-    exit, the crosswind scale W = V·tan α along the top (envelope.py). ``names``: a state's legend label in
-    place of its own name (the launch state of a design with no motor is "without a motor")."""
+    exit, the crosswind scale along the top (Envelope.crosswind: V·tan α off a plumb rail). ``names``: a state's
+    legend label in place of its own name (the launch state of a design with no motor is "without a motor")."""
     deg = np.degrees(env.alpha)
     for s in env.states:
         style, alpha = STATE_STYLE.get(s.state, ("-", 1.0))
@@ -37,10 +37,9 @@ def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
     # Where no curve, line or label runs (matplotlib's "best" weighs the lines and texts drawn so far).
     ax.legend(fontsize=5.5, loc="best", frameon=False, handlelength=1.6)
     if env.rail_speed is not None and env.rail_speed > 0:
-        v = env.rail_speed
-        top = ax.secondary_xaxis("top", functions=(lambda a: v * np.tan(np.radians(np.clip(a, 0, 89.9))),
-                                                   lambda w: np.degrees(np.arctan(np.asarray(w) / v))))
-        ticks = [w for w in (0, 2, 5, 10, 20, 50) if math.degrees(math.atan(w / v)) <= 80]
+        forward, inverse, reach = _crosswind_scale(env)
+        top = ax.secondary_xaxis("top", functions=(forward, inverse))
+        ticks = [w for w in (0, 2, 5, 10, 20, 50) if inverse(w) <= min(80.0, reach)]
         top.set_xticks(ticks)
         top.tick_params(labelsize=6, pad=1)
         w = env.max_crosswind
@@ -52,6 +51,24 @@ def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
                        labelpad=2, color=WARN if w is not None and w < env.limit_at_rail_top else INK)
     else:
         ax.set_title("margin against α (no rail exit: no crosswind scale)", fontsize=6.5, pad=2)
+
+
+def _crosswind_scale(env):
+    """(α° -> W, W -> α°, the largest α° a wind reaches) of the top scale: W = V·tan α off a plumb rail; off a
+    tilted one Envelope.crosswind (V sin α / cos(α − β)), so the scale meets the α limit at the max crosswind its
+    label gives (it drew V·tan α: 9.4 m/s at alpha.toml's α limit off a 20° rail leaning downwind, the label 8.6).
+    W rises with α (dW/dα ∝ cos β); past where no wind reaches α (leaning into it) the scale, kept invertible over
+    the plot's 0-90°, rises on steeply and bears no ticks."""
+    v = env.rail_speed
+    if not env.rail_tilt:
+        return (lambda a: v * np.tan(np.radians(np.clip(a, 0, 89.9))),
+                lambda w: np.degrees(np.arctan(np.asarray(w) / v)), 90.0)
+    deg = np.linspace(0.0, 90.0, 1801)
+    w = np.array([env.crosswind(math.radians(d)) for d in deg])
+    finite = np.isfinite(w)
+    reach = float(deg[finite].max() if finite.all() else deg[int(np.argmax(~finite)) - 1])
+    w = np.where(deg <= reach, w, np.interp(reach, deg, w) * 2.0 ** (deg - reach))
+    return lambda a: np.interp(a, deg, w), lambda x: np.interp(x, w, deg), reach
 
 
 LABEL_SPAN_DEG, LABEL_HEIGHT = 24.0, 0.09   # the required-margin label: its width in α, its height in axes
