@@ -36,9 +36,8 @@ def test_a_release_angle_or_roll_in_radians_is_said(run_cli, capsys):
     assert [units.bare_radians(x, 2 * math.pi) for x in (0.785, 6.2832, 22.5, 45)] == [True, True, False, False]
 
 
-HAND = """
-name = "Hand check"
-units = {{ length = "mm", mass = "g" }}
+# the hand-checked rocket's nose and tube (no braces: HAND is formatted), alone the finless tube of NO_FINS
+TUBE = """
 [[component]]
 kind = "nose"
 shape = "conical"
@@ -51,7 +50,11 @@ length = 400
 diameter = 40
 thickness = 1
 material = "cardboard"
-[[fins]]
+"""
+HAND = """
+name = "Hand check"
+units = {{ length = "mm", mass = "g" }}
+""" + TUBE + """[[fins]]
 kind = "trapezoidal"
 count = {count}
 root_chord = {root}
@@ -132,21 +135,7 @@ def test_a_roll_past_a_turn_is_refused_as_a_design_s_fin_roll_is(run_cli):
 NO_FINS = """\
 name = "Tube no fins"
 units = { length = "mm", mass = "g" }
-
-[[component]]
-kind = "nose"
-shape = "conical"
-length = 100
-diameter = 40
-material = "balsa"
-
-[[component]]
-kind = "body"
-length = 400
-diameter = 40
-thickness = 1
-material = "cardboard"
-"""
+""" + TUBE
 
 
 def test_the_cp_plot_s_legend_gives_positions_with_the_pivot_table_s_digits(write_design):
