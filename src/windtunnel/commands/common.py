@@ -645,8 +645,7 @@ def _why_incomplete(rows: list[dict], at_most: int | None = None, written: str |
         lines.append(f"incomplete: {', '.join(named)}: {why}")
     if written is not None and at_most is not None and len(lines) > at_most:
         more = len(lines) - at_most
-        reasons = f"{more} more reason{'s' if more > 1 else ''}"
-        lines = lines[:at_most] + [f"… {reasons} of incompleteness in {written} …"]
+        lines = lines[:at_most] + [f"… {more} more reason{'s' if more > 1 else ''} of incompleteness in {written} …"]
     return lines
 
 
