@@ -1,0 +1,109 @@
+"""Our flights against every number OpenRocket stored in the summary of each run it saved (``<flightdata>``'s
+maxaltitude, maxvelocity, maxacceleration, maxmach, timetoapogee, optimumdelay) and against its stored drag
+coefficient along each coast, for the reference designs saved by a current OpenRocket (24.12, file version 1.10).
+
+test_ork_parity.py compares the apogees alone, within 5 %; the peaks that set max q, the 15 m/s-style flight checks
+and the ejection delay were compared with nothing outside windtunnel. The bounds here are what a wrong drag, thrust,
+mass or air would break: measured (bb8272b1, still air as there; OpenRocket's runs were in 2 m/s of wind):
+apogee +0.08 … +1.08 %, max velocity +0.01 … +0.39 %, max acceleration −0.62 … +0.16 %, max Mach −0.40 … +0.32 %,
+time to apogee −0.64 … +1.18 %, optimum delay −2.50 … +0.28 %; coast C_D −0.17 … +0.82 % on 900 rows.
+(simplerocket-v1.2.ork is from OpenRocket 1.1.3, whose physics differ: +3.8 % apogee, +6 % max velocity; it is
+left to test_ork_parity.py's 5 %.) The rail-exit and ground-hit speeds are not compared: OpenRocket's are at the
+full rod length and in wind (test_ork_compare_flight.py, the descent rate against memo eq. 26 in test_flight.py).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from windtunnel import analyze, load
+from windtunnel.flight import drag
+from windtunnel.flight.trajectory import Launch, fly
+from windtunnel.inputs.ork import container
+from windtunnel.inputs.ork.load import configurations
+
+DATA = Path(__file__).parent / "data" / "ork"
+CURRENT = ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "pods-airframes-and-winglets", "tube-fin-rocket"]
+# stored key: (what of ours, the bound on ours / stored − 1)
+BOUNDS = {"maxaltitude": (lambda f: f.apogee.altitude, 0.015),
+          "maxvelocity": (lambda f: f.max_speed, 0.01),
+          "maxacceleration": (lambda f: f.max_acceleration, 0.01),
+          "maxmach": (lambda f: f.max_mach, 0.01),
+          "timetoapogee": (lambda f: f.apogee.time, 0.015),
+          "optimumdelay": (lambda f: f.ideal_delay, 0.03)}
+
+
+def _runs(path):
+    """(configuration number, rod length m, rod angle rad, the stored <flightdata>) of each stored run."""
+    numbers = {c["id"]: c["number"] for c in configurations(path)}
+    root = container.parse(path)
+    assert root.get("creator") == "OpenRocket 24.12"
+    for sim in root.find("simulations"):
+        cond, data = sim.find("conditions"), sim.find("flightdata")
+        if data is not None and data.get("maxaltitude") and cond.findtext("configid") in numbers:
+            yield (str(numbers[cond.findtext("configid")]), float(cond.findtext("launchrodlength")),
+                   math.radians(float(cond.findtext("launchrodangle") or 0)), data)
+
+
+@pytest.mark.parametrize("stem", CURRENT)
+def test_every_stored_summary_number_of_every_run(stem):
+    runs = list(_runs(DATA / f"{stem}.ork"))
+    assert runs
+    for config, rod, angle, data in runs:
+        flight = fly(load(DATA / f"{stem}.ork", config=config), Launch(rail_length=rod, angle=angle))
+        for key, (ours, bound) in BOUNDS.items():
+            stored = float(data.get(key))
+            assert abs(ours(flight) / stored - 1) < bound, (config, key, ours(flight), stored)
+
+
+@pytest.mark.parametrize("stem", CURRENT + ["two-stage-high-power-rocket"])
+def test_lift_off_cg_and_mass_are_openrockets_stored_ones(stem):
+    """The CG and mass of the first stored row (t = 0) of every run: within 1 mm and 1 g (stored to the mm and
+    the gram; measured −0.47 … +0.25 mm, −0.50 … +0.40 g). test_ork_parity.py's bound is 0.5 % of the length (2 mm
+    on these rockets), the width of a motor's CG taken 3.5 mm from its middle. Left out: a motor the file puts
+    into its engine block, which windtunnel flies stopped against the block (its warning says so; the pods file's
+    C12 and D16, +2.7 and +3.3 mm)."""
+    path = DATA / f"{stem}.ork"
+    numbers = {c["id"]: c["number"] for c in configurations(path)}
+    checked = 0
+    for sim in container.parse(path).find("simulations"):
+        branch = sim.find("flightdata/databranch")
+        if branch is None:
+            continue
+        rocket = load(path, config=str(numbers[sim.findtext("conditions/configid")]))
+        if any("where it stops against the block" in w for w in rocket.warnings):
+            continue
+        row = dict(zip(branch.get("types").split(","), (float(v) for v in branch.find("datapoint").text.split(","))))
+        assert row["Time"] == 0.0
+        launch = analyze(rocket).launch
+        assert launch.cg == pytest.approx(row["CG location"], abs=1e-3), sim.findtext("name")
+        assert launch.mass == pytest.approx(row["Mass"], abs=1e-3), sim.findtext("name")
+        checked += 1
+    assert checked >= 1
+
+
+@pytest.mark.parametrize("stem", CURRENT)
+def test_coast_drag_coefficient_is_openrockets_stored_one(stem):
+    """Each stored row of the climb after burnout (thrust 0), at Mach above 0.1 and α under 2° (OpenRocket's
+    "Drag coefficient" is its C_D at zero α, the α factor applied after, test_ork_parity.py): our build-up at
+    that row's Mach and Reynolds number within 1 %."""
+    path = DATA / f"{stem}.ork"
+    numbers = {c["id"]: c["number"] for c in configurations(path)}
+    checked = 0
+    for sim in container.parse(path).find("simulations"):
+        branch = sim.find("flightdata/databranch")
+        if branch is None:
+            continue
+        model = drag.build(load(path, config=str(numbers[sim.findtext("conditions/configid")])))
+        types = branch.get("types").split(",")
+        for point in branch.findall("datapoint"):
+            row = dict(zip(types, (float(v) for v in point.text.split(","))))
+            if not (row["Mach number"] > 0.1 and row["Vertical velocity"] > 0 and row["Thrust"] == 0
+                    and row["Angle of attack"] < math.radians(2)):
+                continue
+            checked += 1
+            ours = model.cd(row["Mach number"], row["Reynolds number"])
+            assert ours == pytest.approx(row["Drag coefficient"], rel=0.01), (sim.findtext("name"), row)
+    assert checked > 50
