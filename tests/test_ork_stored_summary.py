@@ -107,3 +107,20 @@ def test_coast_drag_coefficient_is_openrockets_stored_one(stem):
             ours = model.cd(row["Mach number"], row["Reynolds number"])
             assert ours == pytest.approx(row["Drag coefficient"], rel=0.01), (sim.findtext("name"), row)
     assert checked > 50
+
+
+def test_the_two_stage_flight_is_openrockets_stored_one(run_cli):
+    """The two-stage design's I357T → I59WN run (configuration 2; its H148R run is at odds with the file, burning both
+    motors' propellant on one's thrust: test_ork_compare_flight.py): the staged apogee, the sustainer's max velocity and
+    Mach and the stack's max acceleration within 1 % (measured +0.34, −0.06, −0.07, +0.02 %; test_staging.py's
+    bound on the apogee is 5 %)."""
+    import json
+    path = DATA / "two-stage-high-power-rocket.ork"
+    (data,) = [d for config, _, _, d in _runs(path) if config == "2"]
+    code, out, err = run_cli("fly", path, "--config", "2", "--json", "--rail", "1.016 m")
+    assert code == 0, err
+    flight = json.loads(out)["flight"]
+    ours = {"maxaltitude": flight["apogee_altitude"], "maxvelocity": flight["upper_stage"]["max_speed"],
+            "maxmach": flight["upper_stage"]["max_mach"], "maxacceleration": flight["max_acceleration"]}
+    for key, value in ours.items():
+        assert value == pytest.approx(float(data.get(key)), rel=0.01), key
