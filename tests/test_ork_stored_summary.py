@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from windtunnel import analyze, load
+from windtunnel.aero.barrowman import barrowman
 from windtunnel.flight import drag
 from windtunnel.flight.trajectory import Launch, fly
 from windtunnel.inputs.ork import container
@@ -82,6 +83,34 @@ def test_lift_off_cg_and_mass_are_openrockets_stored_ones(stem):
         assert launch.mass == pytest.approx(row["Mass"], abs=1e-3), sim.findtext("name")
         checked += 1
     assert checked >= 1
+
+
+# The pods file's wings make its CP depend on the plane of α (35.5 mm between roll 0 and 90°), which OpenRocket takes
+# from the wind at each row and does not store: its rows at α → 0 read either (0.342 and 0.307 m).
+@pytest.mark.parametrize("stem", [s for s in CURRENT if s != "pods-airframes-and-winglets"])
+def test_barrowman_cp_is_openrockets_stored_cp_where_it_flies_at_no_angle(stem):
+    """Each stored row of the flight up to half a second after burnout at α under 0.5° and Mach above 0.05 (there
+    OpenRocket's "CP location" is its Barrowman CP at that Mach, no body lift): ours at that Mach within 2 mm
+    (0.08 cal on a 25 mm body; measured −0.47 … +1.64 mm on 560 rows). test_ork_reference.py checks this
+    on the two-stage's sustainer alone (0.5 % of its length, 5 mm); the others only at 5–9° with a body-lift term."""
+    path = DATA / f"{stem}.ork"
+    numbers = {c["id"]: c["number"] for c in configurations(path)}
+    checked = 0
+    for sim in container.parse(path).find("simulations"):
+        branch = sim.find("flightdata/databranch")
+        if branch is None:
+            continue
+        rocket = load(path, config=str(numbers[sim.findtext("conditions/configid")]))
+        types = branch.get("types").split(",")
+        for point in branch.findall("datapoint"):
+            row = dict(zip(types, (float(v) for v in point.text.split(","))))
+            if row["Time"] > rocket.motor.motor.burn_time + 0.5:
+                break
+            if row["Angle of attack"] < math.radians(0.5) and row["Mach number"] > 0.05:
+                checked += 1
+                ours = barrowman(rocket, row["Mach number"]).cp
+                assert ours == pytest.approx(row["CP location"], abs=2e-3), (sim.findtext("name"), row["Time"])
+    assert checked > 50
 
 
 @pytest.mark.parametrize("stem", CURRENT)
