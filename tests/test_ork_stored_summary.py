@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from windtunnel import analyze, load
+from windtunnel import analyze, load, mass
 from windtunnel.aero.barrowman import barrowman
 from windtunnel.flight import drag
 from windtunnel.flight.trajectory import Launch, fly
@@ -61,8 +61,9 @@ def test_every_stored_summary_number_of_every_run(stem):
 
 @pytest.mark.parametrize("stem", CURRENT + ["two-stage-high-power-rocket"])
 def test_lift_off_cg_and_mass_are_openrockets_stored_ones(stem):
-    """The CG and mass of the first stored row (t = 0) of every run: within 1 mm and 1 g (stored to the mm and
-    the gram; measured −0.47 … +0.25 mm, −0.50 … +0.40 g). test_ork_parity.py's bound is 0.5 % of the length (2 mm
+    """The CG and mass of the first stored row (t = 0) of every run, and of each row to half a second after burnout:
+    within 1 mm and 1 g (stored to the mm and the gram; measured at t = 0 −0.47 … +0.25 mm, −0.50 … +0.40 g, along
+    the burn −0.61 … +0.72 mm, −0.50 … +0.62 g). test_ork_parity.py's bound is 0.5 % of the length (2 mm
     on these rockets), the width of a motor's CG taken 3.5 mm from its middle. Left out: a motor the file puts
     into its engine block, which windtunnel flies stopped against the block (its warning says so; the pods file's
     C12 and D16, +2.7 and +3.3 mm)."""
@@ -76,13 +77,21 @@ def test_lift_off_cg_and_mass_are_openrockets_stored_ones(stem):
         rocket = load(path, config=str(numbers[sim.findtext("conditions/configid")]))
         if any("where it stops against the block" in w for w in rocket.warnings):
             continue
-        row = dict(zip(branch.get("types").split(","), (float(v) for v in branch.find("datapoint").text.split(","))))
-        assert row["Time"] == 0.0
+        types = branch.get("types").split(",")
+        rows = [dict(zip(types, (float(v) for v in p.text.split(",")))) for p in branch.findall("datapoint")]
+        assert rows[0]["Time"] == 0.0
         launch = analyze(rocket).launch
-        assert launch.cg == pytest.approx(row["CG location"], abs=1e-3), sim.findtext("name")
-        assert launch.mass == pytest.approx(row["Mass"], abs=1e-3), sim.findtext("name")
+        assert launch.cg == pytest.approx(rows[0]["CG location"], abs=1e-3), sim.findtext("name")
+        assert launch.mass == pytest.approx(rows[0]["Mass"], abs=1e-3), sim.findtext("name")
         checked += 1
-    assert checked >= 1
+        # and along the burn, as the propellant goes (mass.at_time: the margins at rail exit, max q and burnout); not
+        # the two-stage's, whose H148R run burns both motors' propellant (test_ork_compare_flight.py)
+        for row in [r for r in rows if r["Time"] <= rocket.motor.motor.burn_time + 0.5 and stem in CURRENT]:
+            state = mass.at_time(rocket, row["Time"])
+            assert state.cg == pytest.approx(row["CG location"], abs=1e-3), (sim.findtext("name"), row["Time"])
+            assert state.mass == pytest.approx(row["Mass"], abs=1e-3), (sim.findtext("name"), row["Time"])
+            checked += 1
+    assert checked >= (50 if stem in CURRENT else 2)
 
 
 # The pods file's wings make its CP depend on the plane of α (35.5 mm between roll 0 and 90°), which OpenRocket takes
