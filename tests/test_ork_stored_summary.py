@@ -1,15 +1,17 @@
 """Our flights against every number OpenRocket stored in the summary of each run it saved (``<flightdata>``'s
-maxaltitude, maxvelocity, maxacceleration, maxmach, timetoapogee, optimumdelay) and against its stored drag
-coefficient along each coast, for the reference designs saved by a current OpenRocket (24.12, file version 1.10).
+maxaltitude, maxvelocity, maxacceleration, maxmach, timetoapogee, optimumdelay, and the landing row), and against
+its stored rows: the drag coefficient along each coast, the CP at α ≈ 0, the CG and mass along the burn; for the
+reference designs saved by a current OpenRocket (24.12, file version 1.10).
 
 test_ork_parity.py compares the apogees alone, within 5 %; the peaks that set max q, the 15 m/s-style flight checks
 and the ejection delay were compared with nothing outside windtunnel. The bounds here are what a wrong drag, thrust,
 mass or air would break: measured (bb8272b1, still air as there; OpenRocket's runs were in 2 m/s of wind):
 apogee +0.08 … +1.08 %, max velocity +0.01 … +0.39 %, max acceleration −0.62 … +0.16 %, max Mach −0.40 … +0.32 %,
-time to apogee −0.64 … +1.18 %, optimum delay −2.50 … +0.28 %; coast C_D −0.17 … +0.82 % on 900 rows.
+time to apogee −0.64 … +1.18 %, optimum delay −2.50 … +0.28 %, landing vertical speed −0.13 … +0.74 %;
+coast C_D −0.17 … +0.82 % on 900 rows.
 (simplerocket-v1.2.ork is from OpenRocket 1.1.3, whose physics differ: +3.8 % apogee, +6 % max velocity; it is
-left to test_ork_parity.py's 5 %.) The rail-exit and ground-hit speeds are not compared: OpenRocket's are at the
-full rod length and in wind (test_ork_compare_flight.py, the descent rate against memo eq. 26 in test_flight.py).
+left to test_ork_parity.py's 5 %.) The rail-exit and ground-hit speeds are not compared as stored: OpenRocket's are at
+the full rod length and in wind (test_ork_compare_flight.py, the descent rate against memo eq. 26 in test_flight.py).
 """
 from __future__ import annotations
 
@@ -57,6 +59,11 @@ def test_every_stored_summary_number_of_every_run(stem):
         for key, (ours, bound) in BOUNDS.items():
             stored = float(data.get(key))
             assert abs(ours(flight) / stored - 1) < bound, (config, key, ours(flight), stored)
+        # the descent-rate check's number: OpenRocket's last row's vertical speed (its groundhitvelocity is the
+        # total, with the 2 m/s wind in it), within 1 % (measured −0.13 … +0.74 %)
+        branch = data.find("databranch")
+        last = dict(zip(branch.get("types").split(","), map(float, branch.findall("datapoint")[-1].text.split(","))))
+        assert flight.descent_rate == pytest.approx(-last["Vertical velocity"], rel=0.01), config
 
 
 @pytest.mark.parametrize("stem", CURRENT + ["two-stage-high-power-rocket"])
