@@ -22,16 +22,18 @@ NORMAL = "normal, the ± as 1σ"
               help=f'Wind at the design\'s [launch] wind_height (10 m without one), e.g. "4 m/s±2" ({NORMAL}, '
                    'truncated at 0) [default: the design\'s, else calm].')
 @click.option("--wind-from", "wind_from_text", metavar="DEG±SIGMA",
-              help=f'Where it blows from, degrees clockwise from north, e.g. "270±30" ({NORMAL}) [default: 270].')
+              help=f'Where it blows from, degrees clockwise from north, e.g. "270±30" ({NORMAL}) '
+                   '[default: the design\'s [launch] wind_from, else 270].')
 @click.option("--turbulence", "turbulence_text", metavar="PCT",
-              help='Gust intensity σ/U, e.g. "10%": each sample has its own gusts [default: none].')
+              help='Gust intensity σ/U, e.g. "10%": each sample has its own gusts [default: the design\'s '
+                   '[launch] turbulence, else none].')
 @click.option("--mass", "mass_text", metavar="±PCT", help=f'Structure mass (all but the motor), e.g. "±2%" ({NORMAL}).')
 @click.option("--cg", "cg_text", metavar="±LENGTH",
               help=f'Launch CG, e.g. "±3 mm" ({NORMAL}; aft positive; a bare number is in the design\'s length unit).')
 @click.option("--cd", "cd_text", metavar="±PCT", help=f'Drag coefficient of the flight, e.g. "±5%" ({NORMAL}).')
 @click.option("--angle", "angle_text", metavar="[DEG]±SIGMA",
               help=f'Rail angle from the vertical, degrees, e.g. "±1" or "5±1" ({NORMAL}; a negative draw leans '
-                   'the rail the other way) [default: 0].')
+                   'the rail the other way) [default: the design\'s [launch] rail_angle, else 0].')
 @click.option("--impulse", "impulse_text", metavar="±PCT",
               help=f'Motor total impulse (thrust curve and propellant, burn time kept), e.g. "±3%" ({NORMAL}).')
 @click.option("--seed", type=click.IntRange(min=0), default=1, show_default=True,

@@ -1,0 +1,28 @@
+"""What the docs say, held to what the commands do (find_readme2): each --help default is the one flown."""
+from __future__ import annotations
+
+import json
+
+from conftest import EXAMPLES
+
+LAUNCH = '\n[launch]\nwind = "4 m/s"\nwind_from = 90\nturbulence = "20%"\nrail_angle = 5\n'
+
+
+def test_dispersion_help_names_the_design_launch_defaults_it_flies(run_cli, write_design):
+    """`dispersion --help` said --wind-from "[default: 270]", --turbulence "[default: none]" and --angle
+    "[default: 0]", while a design's [launch] wind_from 90, turbulence 20 % and rail_angle 5 are what it flies
+    (as the README says, and as --wind's own help says of the design's wind)."""
+    path = write_design((EXAMPLES / "alpha.toml").read_text() + LAUNCH)
+    code, out, err = run_cli("dispersion", path, "-n", "1", "--workers", "1", "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    drawn = data["uncertainties"]
+    assert drawn["wind_from_deg"]["nominal"] == 90 and drawn["rail_angle_deg"]["nominal"] == 5
+    assert data["turbulence"] == 0.2
+    code, out, err = run_cli("dispersion", "--help")
+    assert code == 0, err
+    text = " ".join(out.split())   # click wraps the help at the terminal's width
+    for option, key, plain in (("--wind-from", "wind_from", "270"), ("--turbulence", "turbulence", "none"),
+                               ("--angle", "rail_angle", "0")):
+        said = text.split(f" {option} ", 1)[1].split(" --", 1)[0]
+        assert f"[default: the design's [launch] {key}, else {plain}]" in said, (option, said)
