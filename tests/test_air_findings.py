@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, ROOT
 from test_deploy_delay import ALPHA_III_APOGEE
 
 LEANING = '\n[launch]\nrail_angle = 30\nwind = "8.9 m/s"\n'
@@ -39,7 +39,7 @@ def test_the_crosswind_at_the_rails_top_is_weighed_against_the_wind_limit_at_its
     .ork was NO-GO in 15 mph ("A crosswind of 7.0 m/s at rail exit (9.9 m/s at 10 m) puts it at α = 33°"), though
     20 mph at 10 m is only 6.3 m/s at its rail's top; the Alpha on a 36 in rail warned "Fly only in winds below
     8.8 m/s at the rail's top (12.6 m/s at 10 m)", a wind no legal day reaches. Both are now at 10 m."""
-    ork = "/work/shared/reference/openrocket/two-stage-high-power-rocket.ork"
+    ork = ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"   # (in the checkout, not ../shared)
     code, out, err = run_cli("analyze", ork, "--wind", "15 mph", "--json")
     assert code == 0, err
     doc = json.loads(out)

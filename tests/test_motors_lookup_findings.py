@@ -66,14 +66,18 @@ diameter = 1000
 '''
 
 
-def test_a_motor_file_listing_one_delay_is_not_taken_as_the_motor_s_only_choice(run_cli, write_design):
+def test_a_motor_file_listing_one_delay_is_not_taken_as_the_motor_s_only_choice(run_cli, write_design, tmp_path):
     """AeroTech_H128.eng lists only 14 s (one test's record); the bundled H128W (its .rse too) offers 6, 10, 14 s.
     Given as a file, analyze said "best offered 14 s" where the 10 s suits it; the file now reads as the catalogue
     reads it, said, and flies the delay the motor's name flies. A file whose name names its delay keeps it."""
     import json
+    import zipfile
     from windtunnel.inputs import motors
     from windtunnel.model import Motor
-    eng = "/work/shared/reference/motors/thrustcurve-org-2015/AeroTech_H128.eng"
+    # thrustcurve.org's file, from the bundled archive (a checkout has no ../shared)
+    with zipfile.ZipFile(motors.bundled_file("thrustcurve-org-2015.zip")) as z:
+        (tmp_path / "AeroTech_H128.eng").write_bytes(z.read("AeroTech_H128.eng"))
+    eng = str(tmp_path / "AeroTech_H128.eng")
     code, out, _ = run_cli("motors", eng)
     assert code == 0 and "6, 10, 14 s" in out and "as AeroTech_H128.eng lists only 14 s" in out
     checks = {}

@@ -26,3 +26,19 @@ def test_dispersion_help_names_the_design_launch_defaults_it_flies(run_cli, writ
                                ("--angle", "rail_angle", "0")):
         said = text.split(f" {option} ", 1)[1].split(" --", 1)[0]
         assert f"[default: the design's [launch] {key}, else {plain}]" in said, (option, said)
+
+
+def test_a_test_reading_the_shared_reference_folder_says_what_it_does_without_it():
+    """The README's second command, `pip install -e '.[test]' && python -m pytest`, failed in a fresh clone: two
+    tests read /work/shared/reference/... (this project's shared folder, not in the repository) with no skip,
+    the two-stage .ork that tests/data/ork holds and AeroTech_H128.eng that the bundled archive holds. A test file
+    naming that folder skips, or globs it, where it is missing (as every other such file does)."""
+    import re
+
+    from conftest import ROOT
+
+    guard = re.compile(r"skipif|importorskip|pytest\.skip|is_dir\(\)|exists\(\)|\.glob\(")
+    unguarded = [path.name for path in sorted((ROOT / "tests").glob("*.py"))
+                 if re.search(r'/work/shared|"shared"', text := path.read_text(encoding="utf-8"))
+                 and not guard.search(text)]
+    assert not unguarded, unguarded
