@@ -42,3 +42,25 @@ def test_a_test_reading_the_shared_reference_folder_says_what_it_does_without_it
                  if re.search(r'/work/shared|"shared"', text := path.read_text(encoding="utf-8"))
                  and not guard.search(text)]
     assert not unguarded, unguarded
+
+
+def test_the_dispersion_plots_ellipses_are_drawn_over_the_landings(monkeypatch, tmp_path):
+    """The README's dispersion (1,000 flights) drew its ellipses under the landing dots: the 1σ one, which the
+    key and the summary lead with, was covered whole (docs/dispersion.png). They are lines over the dots now."""
+    import numpy as np
+    from matplotlib.collections import PathCollection
+    from matplotlib.patches import Ellipse
+
+    from windtunnel.present import dispersion_plot as dp
+    from windtunnel.studies import dispersion_summary as ds
+    rng = np.random.default_rng(1)
+    rows = [{**{k: 1.0 for k in ds.SPREAD}, "landing_east": e, "landing_north": n, "ready": "go", "failed_checks": ""}
+            for e, n in zip(rng.normal(600, 300, 300), rng.normal(0, 300, 300))]
+    figures = []
+    monkeypatch.setattr(dp, "_save", lambda fig, path: figures.append(fig))
+    dp.dispersion_plot(rows, ds.summary(rows, 1.0), str(tmp_path / "d.png"), 1.0, "t")
+    ground = figures[0].axes[0]
+    ellipses = [p for p in ground.patches if isinstance(p, Ellipse)]
+    dots = [c for c in ground.collections if isinstance(c, PathCollection)]
+    assert len(ellipses) == 3 and dots
+    assert min(e.get_zorder() for e in ellipses) > max(d.get_zorder() for d in dots)

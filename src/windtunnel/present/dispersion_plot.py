@@ -57,7 +57,9 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     for e in facts.get("landing_ellipses", []):
         # the patch's angle is counter-clockwise from east; the ellipse's bearing is clockwise from north
         ground.add_patch(Ellipse((e["east"], e["north"]), 2 * e["semi_major"], 2 * e["semi_minor"],
-                                 angle=90.0 - e["bearing_deg"], fill=False, color="tab:orange",
+                                 # over the landings (unfilled: a line, hiding none): under 1,000 dots the
+                                 # 1σ one, the summary's first, was covered whole
+                                 angle=90.0 - e["bearing_deg"], fill=False, color="tab:orange", zorder=4,
                                  # one colour, told apart by line (the extent's green is dashed)
                                  linewidth=1.6 - 0.3 * e["sigma"], linestyle=SIGMA_LINES[(e["sigma"] - 1) % 3],
                                  label=f"{e['sigma']}σ normal fit: holds {100 * e['holds']:.0f} % "
