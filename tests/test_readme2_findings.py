@@ -64,3 +64,23 @@ def test_the_dispersion_plots_ellipses_are_drawn_over_the_landings(monkeypatch, 
     dots = [c for c in ground.collections if isinstance(c, PathCollection)]
     assert len(ellipses) == 3 and dots
     assert min(e.get_zorder() for e in ellipses) > max(d.get_zorder() for d in dots)
+
+
+def test_the_checkout_cli_names_the_python_it_needs():
+    """The README never said which Python: on Python 3.10 (Ubuntu 22.04's python3) `pip install -e .` is refused
+    ("requires a different Python"), and `python cli.py` with its dependencies there met `import tomllib` (the
+    standard library's from 3.11): a traceback, "internal error (a bug in windtunnel …)", exit 3. cli.py says the
+    version in one line; the README says it too."""
+    import importlib.util
+    import tomllib
+
+    from conftest import ROOT
+    spec = importlib.util.spec_from_file_location("checkout_cli", ROOT / "cli.py")
+    cli = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cli)   # (defines; runs nothing: not __main__)
+    needs = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]["requires-python"]
+    assert needs == ">={}.{}".format(*cli.NEEDS)
+    assert cli._too_old((3, 11, 0)) is None and cli._too_old((4, 0, 0)) is None
+    said = cli._too_old((3, 10, 13))
+    assert said.startswith("windtunnel: needs Python 3.11 or later, and this is 3.10.13") and "\n" not in said
+    assert "Python 3.11 or later" in (ROOT / "README.md").read_text(encoding="utf-8").split("## ", 1)[0]
