@@ -40,3 +40,8 @@ class InputError(Exception):
 class NotCovered(ValueError):
     """A case the methods here do not cover (fins too stubby for a fin CP at that Mach, a staging event not
     flown): said as the reason a result is not given, never guessed."""
+
+
+class TooFast(NotCovered):
+    """A flight past the highest Mach the aerodynamics and drag cover (flight.max_mach.too_fast says why): a limit
+    of the methods, not a bug, so a study's row says it is not assessed and a dispersion counts it incomplete."""

@@ -21,7 +21,7 @@ import numpy as np
 from .. import mass, stability, units
 from ..aero.barrowman import barrowman_cp, edge_bound_margin, keep_cps, lift_not_covered
 from ..analysis import changed
-from ..errors import NotCovered
+from ..errors import NotCovered, TooFast
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
@@ -259,7 +259,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
             return analysis   # add_rail_exit already says it never leaves the rail
         t, y, mach, q = run
         if float(mach.max()) > drag_mod.MAX_MACH:
-            raise ValueError(too_fast(float(mach.max()), rocket=rocket))
+            raise TooFast(too_fast(float(mach.max()), rocket=rocket))
         try:
             # (the vehicle's parts are the rocket's own: vehicle_of)
             fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import TooFast
 from ..sided import sided
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
@@ -424,7 +425,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         _, max_speed, max_mach, fastest = samples.peaks
         climb_speed, climb_mach = max_speed, max_mach
     if fastest > drag_mod.MAX_MACH:   # (the climb within the range: only its descent passes it)
-        raise ValueError(too_fast(fastest, max_mach if max_mach <= drag_mod.MAX_MACH else None, rocket))
+        raise TooFast(too_fast(fastest, max_mach if max_mach <= drag_mod.MAX_MACH else None, rocket))
     if max_mach > drag_mod.MACH_LIMIT:
         warnings.append(f"max Mach {max_mach:.2f}: above Mach {drag_mod.MACH_LIMIT} the drag follows OpenRocket's "
                         "transonic and supersonic build-up and the CP Barrowman's supersonic fin theory, less "

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import TooFast
 from ..lumped import Lumped
 from .assess import Conditions
 from .uncertain import Normal
@@ -122,10 +123,15 @@ def sample_row(lumped: Lumped, drag, launch, u: Uncertainties, i: int, options: 
         day = sample_launch(launch, given)
         try:
             flight = fly(rocket, day, drag=ScaledDrag(drag, given["cd_factor"]), method="rigid")
+        except TooFast:
+            raise
         except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
             row.update(grounded(rocket, options), error=str(exc))
             return row
         result = _assess(rocket, flight, options, day)
+    except TooFast as exc:
+        row.update(too_fast_columns(exc))
+        return row
     except Exception as exc:   # noqa: BLE001 — the dispersion goes on; rows.failure marks our own bugs as such
         row["error"] = failure(exc)
         return row
@@ -144,6 +150,13 @@ def sample_launch(launch, given: dict):
     if angle < 0:   # a tilt the other way: the rail leans away from where it would
         out = dataclasses.replace(out, bearing=(out.rail_bearing + 180.0) % 360.0)
     return out
+
+
+def too_fast_columns(exc: TooFast) -> dict:
+    """The row of a sample flown past the Mach range the methods cover: neither go nor no-go but incomplete, and
+    counted so (left out, its share went unsaid: "P(no-go) 0.0 %" of the 34 of 40 samples that stayed below)."""
+    from .rows import failure
+    return {"ready": "incomplete", "failed_checks": "", "warned_checks": "", "error": failure(exc)}
 
 
 def grounded(rocket, options: DispersionOptions) -> dict:

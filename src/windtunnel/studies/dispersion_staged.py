@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from ..lumped import Lumped
 from .dispersion import (DispersionOptions, ScaledDrag, Uncertainties, assessed_columns, draw, grounded, results,
-                         wind_margin, sample_launch, upper_impulse_column)
+                         too_fast_columns, wind_margin, sample_launch, upper_impulse_column)
 
 
 def run_chunk(stack, launch, u: Uncertainties, items: list[int], options: DispersionOptions) -> list[dict]:
@@ -32,7 +32,7 @@ def run_chunk(stack, launch, u: Uncertainties, items: list[int], options: Disper
 
 def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, i: int,
                 options: DispersionOptions) -> dict:
-    from ..errors import NotCovered
+    from ..errors import NotCovered, TooFast
     from ..flight.staging import LateStaging, fly_staged
     from .rows import failure
 
@@ -51,6 +51,9 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
             staged = fly_staged(phases, dropped, events, day, lambda r: drag_of[id(r)])
         except LateStaging as exc:   # no flight, but analyze's checks say it is no-go (staging_K)
             row.update(assessed_columns(_assess(phases, None, options, day, exc.facts)), error=str(exc))
+            return row
+        except TooFast as exc:   # past the methods' Mach range: incomplete, and counted so
+            row.update(too_fast_columns(exc))
             return row
         except NotCovered as exc:   # a staging not flown (analyze refuses it): not judged, as the stack alone read go
             row["error"] = str(exc)

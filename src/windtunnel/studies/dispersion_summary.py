@@ -61,7 +61,9 @@ def summary(rows: list[dict], required: float) -> dict:
     # a sample that never left the rail is assessed (no-go) though not flown: it counts in the probabilities
     assessed = [r for r in rows if r.get("ready")]
     out = {"samples": len(rows), "flown": len(flown), "errors": len(rows) - len(flown),
-           "assessed": len(assessed)}
+           "assessed": len(assessed),
+           # flown past the Mach range the methods cover (dispersion.too_fast_columns): incomplete, not no-go
+           "past_mach_range": sum(bool(r.get("error")) and r.get("ready") == "incomplete" for r in rows)}
     if assessed:
         names = sorted({n for r in assessed for n in r["failed_checks"].split()})
         out["p_fail"] = {n: sum(n in r["failed_checks"].split() for r in assessed) / len(assessed) for n in names}
@@ -130,10 +132,13 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     if fixed := _fixed(u, launch):   # what every sample flies in, as read: a bare --wind 4 is 4 m/s
         lines.append("  fixed: " + ", ".join(fixed))
     if facts["errors"]:
-        grounded = facts["assessed"] - facts["flown"]
+        fast = facts.get("past_mach_range", 0)
+        grounded = facts["assessed"] - facts["flown"] - fast
         lines.append(f"  {facts['errors']} sample(s) could not be flown (see their error in -o)"
                      + (f"; {grounded} judged without a flight (their error says why): no-go, and counted so below"
-                        if grounded else ""))
+                        if grounded else "")
+                     + (f"; {fast} past the Mach range the methods cover, not assessed: incomplete, and counted so "
+                        "below" if fast else ""))
     if facts["flown"]:
         lines.append(f"  {'':<24}{'5 %':>10}{'50 %':>10}{'95 %':>10}")
         spent = [(key, f"spent stage {key.split('_')[2]} landing, m") for key in facts["percentiles"]
@@ -183,8 +188,10 @@ def _probabilities(facts: dict, staged: bool) -> list[str]:
     else:
         lines.append("  no check fails in any sample")
     if facts["p_incomplete"]:   # neither go nor no-go: "no check fails" would read as all go
+        fast = facts.get("past_mach_range", 0)
         lines.append(f"  P(incomplete) {100 * facts['p_incomplete']:.1f} %: neither go nor no-go, each sample's "
-                     "incomplete column says why")
+                     "incomplete column says why"
+                     + (f" ({fast} past the Mach range the methods cover: their error column)" if fast else ""))
     return lines
 
 

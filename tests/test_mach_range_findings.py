@@ -1,0 +1,75 @@
+"""Findings of the tester "mach": a flight past Mach 3 in the studies (a bug to batch and sweep, left out of a
+dispersion's probabilities), tube fins' margin past Mach 0.9."""
+from __future__ import annotations
+
+import json
+
+# A 75 mm minimum-diameter rocket on an AMW M3000ST: Mach 3.03 with a 300 g payload, 2.91 with 600 g.
+_DART = """name = "M3000 dart"
+units = { length = "mm", mass = "g" }
+finish = "smooth"
+fin_section = "wedge"
+[[component]]
+kind = "nose"
+shape = "vonkarman"
+length = 400
+diameter = 79
+thickness = 2
+material = "fibreglass"
+[[component]]
+kind = "body"
+length = 1300
+diameter = 79
+thickness = 1.9
+material = "fibreglass"
+[[fins]]
+kind = "trapezoidal"
+count = 4
+root_chord = 200
+tip_chord = 60
+span = 85
+sweep = 140
+thickness = 4
+material = "fibreglass"
+[[mass]]
+name = "avionics and recovery"
+mass = {payload}
+position = 450
+[motor]
+designation = "M3000ST-P"
+[recovery]
+kind = "parachute"
+deploy = "apogee"
+diameter = 1500
+cd = 0.8
+"""
+
+
+def test_a_study_row_past_mach_3_is_not_assessed_not_a_bug(run_cli, write_design):
+    """batch (and sweep) put analyze's own refusal, "the flight reaches Mach 3.03, above 3, the range the
+    aerodynamics and drag cover", in the row as "internal error (a bug, please report it): ValueError: …" and
+    exited 3; it is a limit of the methods: now "not assessed: …", and no bug is counted."""
+    path = write_design(_DART.replace("{payload}", "300"), "dart.toml")
+    code, out, err = run_cli("batch", path, "--workers", "1", "--json")
+    row = json.loads(out)["rows"][0]
+    assert code != 3 and "internal error" not in err, err
+    assert row["error"].startswith("not assessed: the flight reaches Mach 3.03, above 3, the range the aerodynamics")
+
+
+def test_a_dispersion_counts_its_samples_past_mach_3_as_incomplete(run_cli, write_design, tmp_path):
+    """At Mach 2.91 with ±4 % impulse, 6 of 40 samples pass Mach 3: they were "internal error" rows left out of
+    the probabilities ("P(no-go) 0.0 %" from the 34 others, nothing said of the 15 % the model cannot judge). Now
+    each is incomplete, counted in P(incomplete), and the summary says why."""
+    path = write_design(_DART.replace("{payload}", "600"), "near.toml")
+    written = tmp_path / "near.json"
+    code, text, err = run_cli("dispersion", path, "-n", "4", "--impulse", "±4%", "--workers", "1", "-o", written)
+    assert code == 0 and "internal error" not in err, err
+    data = json.loads(written.read_text(encoding="utf-8"))
+    summary, rows = data["summary"], data["rows"]
+    fast = [r for r in rows if r["error"]]
+    assert len(fast) == 1 and fast[0]["ready"] == "incomplete"
+    assert fast[0]["error"].startswith("not assessed: the flight reaches Mach 3.0")
+    assert summary["assessed"] == 4 and summary["past_mach_range"] == 1 and summary["p_incomplete"] == 0.25
+    assert ("1 sample(s) could not be flown (see their error in -o); 1 past the Mach range the methods cover, not "
+            "assessed: incomplete, and counted so below") in text
+    assert "P(incomplete) 25.0 %" in text and "judged without a flight" not in text
