@@ -73,3 +73,69 @@ def test_a_dispersion_counts_its_samples_past_mach_3_as_incomplete(run_cli, writ
     assert ("1 sample(s) could not be flown (see their error in -o); 1 past the Mach range the methods cover, not "
             "assessed: incomplete, and counted so below") in text
     assert "P(incomplete) 25.0 %" in text and "judged without a flight" not in text
+
+
+# 57.5 mm on a J540R (Mach 1.14) with six 80 mm tube fins: GO at 2.82 cal on the old code.
+_TUBES = """name = "Supersonic tube fins"
+units = { length = "mm", mass = "g" }
+finish = "smooth"
+[[component]]
+kind = "nose"
+shape = "vonkarman"
+length = 285
+diameter = 57.5
+thickness = 2
+material = "fibreglass"
+[[component]]
+kind = "body"
+length = 700
+diameter = 57.5
+thickness = 1.7
+material = "fibreglass"
+[[tube_fins]]
+count = 6
+length = 80
+thickness = 1.5
+material = "fibreglass"
+[[mass]]
+name = "avionics and recovery"
+mass = 220
+position = 330
+[motor]
+designation = "J540R-P"
+[recovery]
+kind = "parachute"
+deploy = "apogee"
+diameter = 1200
+cd = 0.8
+"""
+
+
+def test_tube_fins_margin_past_mach_0_9_is_not_assessed(run_cli, write_design):
+    """Tube fins lift by Ribner's subsonic ring-wing slope at every Mach (20 /rad from Mach 0 to 3), which analyze
+    --mach 1.2 itself says has no transonic or supersonic method here; yet the go / no-go's margin at max Mach
+    (1.14) passed, "3.63 cal", and read GO with no word of it. Now no margin rests on it there: incomplete, saying
+    why, as for fins whose supersonic lift is not covered; the fin-flutter warning at Mach 1.14 stays."""
+    path = write_design(_TUBES, "tubes.toml")
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    checks = {c["name"]: c for c in data["checks"]}
+    assert data["verdict"] == "incomplete" and data["ready"] == "incomplete"
+    assert "margin_max_mach" not in checks and checks["coverage"]["status"] == "fail"
+    assert ("'6 tube fins': at Mach 1.14 tube fins lift by Ribner's subsonic ring-wing slope, and no transonic or "
+            "supersonic method for them is here") in checks["coverage"]["message"]
+    assert checks["fin_flutter"]["status"] == "warn" and round(checks["fin_flutter"]["value"], 2) == 1.14
+    out = run_cli("analyze", path, "--mach", "1.2")[1]
+    assert ("tube fins: their ring-wing lift slope is the subsonic one at Mach 1.2 too (no transonic or supersonic "
+            "method for them here), and no margin in flight is taken at such a Mach") in out
+    assert "upper bound" not in out   # (a fin's uncovered lift is; the tubes' is not known either way)
+
+
+def test_tube_fins_below_mach_0_9_keep_their_margin_in_flight(run_cli, write_design):
+    """The same rocket on a G80 stays subsonic: its margins at max Mach are given as before."""
+    path = write_design(_TUBES.replace("J540R-P", "G80-4T").replace('deploy = "apogee"\n', ""), "slow.toml")
+    data = json.loads(run_cli("analyze", path, "--json")[1])
+    checks = {c["name"]: c for c in data["checks"]}
+    assert data["at_max_mach"]["mach"] < 0.9 and "coverage" not in checks
+    assert checks["margin_max_mach"]["status"] == "pass"

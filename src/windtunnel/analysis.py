@@ -11,7 +11,7 @@ from . import mass as mass_mod
 from . import stability
 from .aero import tube_fins
 from .aero.alpha import kept_model
-from .aero.barrowman import (Barrowman, barrowman, edge_lift, front_face_cn_alpha, lift_not_covered, roll_factor,
+from .aero.barrowman import (Barrowman, barrowman, edge_lift, fin_lift_not_covered, front_face_cn_alpha, roll_factor,
                              single_fin_cn_alpha)
 from .aero.lateral import LateralArea, lateral_area
 from .aero.supersonic import MAX_MACH, SUBSONIC_END, SUPERSONIC_START
@@ -255,9 +255,9 @@ def margin_bands(t: stability.Thresholds) -> dict:
 # ``fly`` (``at_max_mach``: the margin there; ``max_mach`` is the peak Mach number itself).
 # the terminal's lines; a flight object; the configuration the verdict is of (checks.with_configurations: the
 # reason and ``configurations`` say it); why an unstable one's margin in flight is not assessed (its reason and the
-# coverage check say it: flight/max_mach.py)
+# coverage check say it: flight/max_mach.py); the flight's top speed where that margin is not assessed (fin_flutter's)
 _NOT_IN_JSON = ("summary_lines", "openrocket_lines", "launch_notes", "staged_flight", "governing",
-                "not_assessed_in_flight")
+                "not_assessed_in_flight", "fastest_unassessed")
 _EXTRA_KEYS = {"max_mach": "at_max_mach", "max_q": "at_max_q"}
 
 
@@ -329,7 +329,7 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
         warnings.append(f"Mach {mach:g} is transonic: the fin lift slope is interpolated between the subsonic "
                         f"(M ≤ {SUBSONIC_END}) and supersonic (M ≥ {SUPERSONIC_START}) theories, the least "
                         "certain part of the method")
-    if (uncovered := lift_not_covered(rocket, mach)) is not None:   # (the margins in flight are not assessed)
+    if (uncovered := fin_lift_not_covered(rocket, mach)) is not None:   # (the margins in flight are not assessed)
         warnings.append(f"{uncovered}: the CNα shown is an upper bound, and no margin in flight is taken at such a "
                         "Mach")
     for fins, ratio, sweep in edge_lift(rocket, mach)[:1]:   # (the margins in flight: checks._edge_bounded)
@@ -338,7 +338,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
                         "delta of that sweep (Stewart 1946)")
     if rocket.tube_fins and mach > SUBSONIC_END:
         warnings.append(f"tube fins: their ring-wing lift slope is the subsonic one at Mach {mach:g} too (no "
-                        "transonic or supersonic method for them here)")
+                        "transonic or supersonic method for them here), and no margin in flight is taken at such a "
+                        "Mach")
     given = rocket
     if cg is not None:   # a measured balance point: an assumed mass distribution no longer decides the margin
         rocket = rocket.with_measured_cg()

@@ -746,8 +746,9 @@ def burnout_unknown(a) -> Check:
 
 
 def _fins_at_speed(a) -> list[Check]:
-    """``fin_flutter`` at the max Mach of analyze's flight (none without one)."""
-    fastest = a.extras.get("max_mach")
+    """``fin_flutter`` at the max Mach of analyze's flight (none without one; its margin not assessed there, the
+    flight's top speed still)."""
+    fastest = a.extras.get("max_mach") or a.extras.get("fastest_unassessed")
     found = fin_flutter(a.rocket, fastest["mach"], fastest["speed"]) if fastest else None
     return [found] if found is not None else []
 

@@ -135,12 +135,28 @@ def fin_cp(fins: FinSet, mach: float = 0.0) -> float:
 
 
 def lift_not_covered(rocket: Rocket, mach: float) -> str | None:
+    """Why the lift of ``rocket``'s fins (``fin_lift_not_covered``) or tube fins (``tube_lift_not_covered``) is not
+    covered at ``mach``, the first found, or None: no margin in flight is taken at such a Mach."""
+    return fin_lift_not_covered(rocket, mach) or tube_lift_not_covered(rocket, mach)
+
+
+def fin_lift_not_covered(rocket: Rocket, mach: float) -> str | None:
     """Why no fin set's supersonic lift of ``rocket`` (pods' too) is covered at ``mach`` (supersonic.lift_not_covered),
     the first found, or None."""
     sets = list(rocket.fins) + [fins for pod in rocket.pods for fins in pod.fins]
     return next((f"'{f.name}': {why}" for f in sets
                  for why in (supersonic.lift_not_covered(mach, _aspect_ratio(geometry.fin_planform(f))),) if why),
                 None)
+
+
+def tube_lift_not_covered(rocket: Rocket, mach: float) -> str | None:
+    """Why the tube fins' lift of ``rocket`` is not covered at ``mach``, or None: past the subsonic end (Mach 0.9) their
+    slope is still Ribner's subsonic ring wing (aero/tube_fins.py), and none is here for a tube's transonic or
+    supersonic flow (a shock at its mouth, its bore choking), so no margin resting on it is given."""
+    if not rocket.tube_fins or not mach > supersonic.SUBSONIC_END:
+        return None
+    return (f"'{rocket.tube_fins[0].name}': at Mach {mach:.2f} tube fins lift by Ribner's subsonic ring-wing slope, "
+            f"and no transonic or supersonic method for them is here (past Mach {supersonic.SUBSONIC_END:g})")
 
 
 def edge_lift(rocket: Rocket, mach: float) -> list[tuple[FinSet, float, float]]:

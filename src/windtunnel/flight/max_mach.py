@@ -265,6 +265,8 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
             fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
+            k = int(mach.argmax())   # the flight's top speed is known still: fin flutter is warned of at it
+            analysis.extras["fastest_unassessed"] = {"mach": float(mach[k]), "speed": float(np.hypot(y[2][k], y[3][k]))}
             lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")
             why = f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."
             if analysis.verdict == "unstable":   # the verdict is the smallest margin's, and one not known cannot
