@@ -235,7 +235,11 @@ def render_mach_sweep(a: Analysis, sweep, step: float = 0.1) -> str:
     d = r.reference_diameter
     # a stack's own (its upper stages unlit), not the upper stage that flies on alone, often the faster: said
     whose = ", the full stack's (stages 1…K alone after separation: --stage K --mach-sweep)" if r.upper_motors else ""
-    lines = [f"  CNα and CP against Mach{whose} (the fins' lift slope and CP by Mach; the body terms do not change)",
+    # tube fins keep their subsonic ring-wing slope (analysis: no transonic or supersonic method for them), as the
+    # report's Mach page says
+    tubes = "; the tube fins' subsonic slope at every Mach" if r.tube_fins else ""
+    lines = [f"  CNα and CP against Mach{whose} (the fins' lift slope and CP by Mach; the body terms do not "
+             f"change{tubes})",
              f"  {'Mach':>6}{'CNα /rad':>10}{'CP':>12}{'launch':>10}{'burnout':>10}"]
     rows = np.round(np.arange(0.0, float(sweep.mach[-1]) + 1e-9, step), 2)
     cna = np.interp(rows, sweep.mach, sweep.cn_alpha)
