@@ -1,8 +1,10 @@
 """Findings of the tester "mach": a flight past Mach 3 in the studies (a bug to batch and sweep, left out of a
-dispersion's probabilities), tube fins' margin past Mach 0.9."""
+dispersion's probabilities), tube fins' margin past Mach 0.9, a booster motor through the sustainer's."""
 from __future__ import annotations
 
 import json
+
+from conftest import ROOT
 
 # A 75 mm minimum-diameter rocket on an AMW M3000ST: Mach 3.03 with a 300 g payload, 2.91 with 600 g.
 _DART = """name = "M3000 dart"
@@ -130,6 +132,8 @@ def test_tube_fins_margin_past_mach_0_9_is_not_assessed(run_cli, write_design):
     assert ("tube fins: their ring-wing lift slope is the subsonic one at Mach 1.2 too (no transonic or supersonic "
             "method for them here), and no margin in flight is taken at such a Mach") in out
     assert "upper bound" not in out   # (a fin's uncovered lift is; the tubes' is not known either way)
+    out = run_cli("analyze", path, "--mach-sweep")[1]   # its table of constant rows said so, as the report's page
+    assert "the body terms do not change; the tube fins' subsonic slope at every Mach)" in out
 
 
 def test_tube_fins_below_mach_0_9_keep_their_margin_in_flight(run_cli, write_design):
@@ -139,3 +143,18 @@ def test_tube_fins_below_mach_0_9_keep_their_margin_in_flight(run_cli, write_des
     checks = {c["name"]: c for c in data["checks"]}
     assert data["at_max_mach"]["mach"] < 0.9 and "coverage" not in checks
     assert checks["margin_max_mach"]["status"] == "pass"
+
+
+def test_a_booster_motor_running_into_the_sustainer_s_motor_is_no_go(run_cli):
+    """two-stage-high-power-rocket.ork with --motor 1=J825R-P --motor 2=J800-P (a 1219 mm hybrid in the booster's
+    159 mm mount): the J800 (832–2051 mm) ran through the sustainer's J825R (937–1416 mm) and read GO, warned only that
+    "it stands out into the tube ahead"; a design file's stack is refused for it. Now motor_fit fails, naming both;
+    the file's own motors still fit."""
+    ork = ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"
+    data = json.loads(run_cli("analyze", ork, "--motor", "1=J825R-P", "--motor", "2=J800-P", "--json")[1])
+    fit = next(c for c in data["checks"] if c["name"] == "motor_fit")
+    assert data["ready"] == "no-go" and fit["status"] == "fail"
+    assert fit["message"].startswith("The J800 (831.8–2051 mm from the nose tip) runs 479 mm into the J825R carried "
+                                     "unlit (937–1416 mm): two motors cannot share a tube")
+    data = json.loads(run_cli("analyze", ork, "--json")[1])
+    assert next(c for c in data["checks"] if c["name"] == "motor_fit")["status"] == "pass"

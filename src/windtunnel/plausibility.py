@@ -1153,6 +1153,8 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     narrow = _narrowest_part(rocket, mount, body, name)
     if narrow is not None:
         return [narrow]
+    if not carried and (clash := _into_motor(rocket, mount, name)) is not None:
+        return [clash]
     if (long := _past_mount(rocket, mount, name)) is not None:
         return [long]
     out = [] if carried else _nozzle_inside(rocket, mount)
@@ -1237,6 +1239,34 @@ def _file_unit_slip(rocket: Rocket, motor, bore: float, where: str) -> str | Non
     return (f"are the file's lengths in {v}, not {u}? Read so the rocket is {_text_in(v, rocket.length * as_v)} "
             f"long, {where} {_text_in(v, bore * as_v)}: change the units line{units_table_of(rocket)} to "
             f"length = \"{v}\"")
+
+
+def _into_motor(rocket: Rocket, mount, name: str) -> Finding | None:
+    """The burning motor running into a motor carried unlit on the axis (an upper stage's alone in its mount: not a
+    cluster's, a pod's or one lit beside it): two motors cannot share a length of tube, as a design file's stages are
+    refused (inputs/design_stages._no_shared_tube). An .ork with --motor 2=J800-P read GO, "it stands out into the
+    tube ahead", its 1219 mm booster motor through the sustainer's J825R."""
+    if mount.pod is not None or mount.count != 1:
+        return None
+    front = mount.x_aft - mount.motor.length
+    beside = getattr(rocket, "beside_motors", ())   # (a stand-in rocket of its outline alone has none)
+    for other in getattr(rocket, "unlit_motors", ()):
+        if other.pod is not None or other.count != 1 or other in beside:
+            continue
+        ahead = other.x_aft - other.motor.length
+        overlap = min(mount.x_aft, other.x_aft) - max(front, ahead)
+        if overlap > 1e-4:   # (0.1 mm: a motor flush against the one above it is no overlap, as a design's)
+            u = rocket.length_unit
+
+            def span(a: float, b: float) -> str:
+                return f"{units.to(a, u):.4g}–{units.to(b, u):.4g} {u}"
+            where = f" in '{other.owner}'" if other.owner else ""
+            return Finding("motor_fit", "fail", _text(rocket, overlap), "no overlap",
+                           f"the {name} ({span(front, mount.x_aft)} from the nose tip) runs {_text(rocket, overlap)} "
+                           f"into the {other.motor.designation} carried unlit{where} ({span(ahead, other.x_aft)}): "
+                           "two motors cannot share a tube (a shorter motor, or move one)", overlap, 0.0, "m",
+                           "at_most")
+    return None
 
 
 # m: how far a motor may run past its mount's fore end and still be held by it: motor files give lengths in whole
