@@ -158,3 +158,11 @@ def test_a_booster_motor_running_into_the_sustainer_s_motor_is_no_go(run_cli):
                                      "unlit (937–1416 mm): two motors cannot share a tube")
     data = json.loads(run_cli("analyze", ork, "--json")[1])
     assert next(c for c in data["checks"] if c["name"] == "motor_fit")["status"] == "pass"
+
+
+def test_a_mach_just_past_the_range_is_said_as_typed_and_minus_0_as_0(run_cli):
+    """--mach 3.0000000001 was refused as "3 is outside 0–3"; --mach -0 printed "Mach -0" in the header."""
+    code, out, err = run_cli("analyze", ROOT / "examples" / "supersonic.toml", "--mach", "3.0000000001")
+    assert code == 2 and "--mach: 3.0000000001 is outside 0–3" in err
+    code, out, err = run_cli("analyze", ROOT / "examples" / "supersonic.toml", "--mach", "-0")
+    assert code == 0 and "diameter 57.5 mm, Mach 0\n" in out

@@ -41,9 +41,11 @@ class Range:
             raise InputError(file, field, f"must be a finite number (got {value!r})")
         if not self.low <= v <= self.high:
             unit = f" {self.unit}" if self.unit else ""
-            raise InputError(file, field, f"{_bound(v)}{unit} is outside {_bound(self.low)}–{_bound(self.high)}{unit}"
+            # a value just outside said as typed where :g would round it onto the bound ("3 is outside 0–3")
+            said = _bound(v) if _bound(v) not in (_bound(self.low), _bound(self.high)) else repr(v)
+            raise InputError(file, field, f"{said}{unit} is outside {_bound(self.low)}–{_bound(self.high)}{unit}"
                              + (f" ({self.what})" if self.what else ""))
-        return v
+        return v + 0.0   # (a typed -0 as 0: "Mach -0" was printed)
 
     def check_in(self, value: float, unit: str, kind: str, file: str = "", field: str = "") -> float:
         """``check`` of ``value`` (SI), said in ``unit`` (of ``kind``) where it is outside: a grams file's mass as
