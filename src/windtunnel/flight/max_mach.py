@@ -21,7 +21,7 @@ import numpy as np
 from .. import mass, stability, units
 from ..aero.barrowman import barrowman_cp, edge_bound_margin, keep_cps, lift_not_covered
 from ..analysis import changed
-from ..errors import NotCovered
+from ..errors import NotCovered, TooFast
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
@@ -259,12 +259,14 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
             return analysis   # add_rail_exit already says it never leaves the rail
         t, y, mach, q = run
         if float(mach.max()) > drag_mod.MAX_MACH:
-            raise ValueError(too_fast(float(mach.max()), rocket=rocket))
+            raise TooFast(too_fast(float(mach.max()), rocket=rocket))
         try:
             # (the vehicle's parts are the rocket's own: vehicle_of)
             fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
+            k = int(mach.argmax())   # the flight's top speed is known still: fin flutter is warned of at it
+            analysis.extras["fastest_unassessed"] = {"mach": float(mach[k]), "speed": float(np.hypot(y[2][k], y[3][k]))}
             lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")
             why = f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."
             if analysis.verdict == "unstable":   # the verdict is the smallest margin's, and one not known cannot
