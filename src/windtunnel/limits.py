@@ -201,24 +201,32 @@ def temperature_c(raw, file: str = "", field: str = "", length_unit: str | None 
         raise InputError(file, field, f"{raw!r} is not a temperature (such as \"30 C\" or \"86 F\")") from None
     if unit and unit.lower() not in TEMPERATURE_UNITS:
         raise InputError(file, field, f"unknown temperature unit {unit!r} in {str(raw)!r} (C, F or K)")
+    refused = None if unit else bare_temperature_refused(value, length_unit)
+    if refused:
+        raise InputError(file, field, refused)
+    return RANGES["site_temperature"].check(TEMPERATURE_UNITS[unit.lower() or "c"](value), file, field)
+
+
+def bare_temperature_refused(value: float, length_unit: str | None = None) -> str | None:
+    """Why a bare temperature ``value`` is asked for its unit (``temperature_c``'s rules), else None: any in an
+    inch or foot design; one hotter than any launch day in °C; one a launch day in both °C and °F."""
     f_as_c, k_as_c = TEMPERATURE_UNITS["f"](value), TEMPERATURE_UNITS["k"](value)
-    if not unit and length_unit in IMPERIAL and math.isfinite(value):
+    if length_unit in IMPERIAL and math.isfinite(value):
         measured = "inches" if length_unit == "in" else "feet"
-        raise InputError(file, field, f"a bare {value:g} reads as {value:g} °C, but the design measures in "
-                                      f"{measured}, where a temperature is most likely in °F ({value:g} °F is "
-                                      f"{f_as_c:.0f} °C): give its unit (\"{value:g} F\" or \"{value:g} C\")")
-    if not unit and value > HOTTEST_AIR:   # the readings that are a launch day's first: 300 is 300 K, 27 °C
+        return (f"a bare {value:g} reads as {value:g} °C, but the design measures in {measured}, where a temperature "
+                f"is most likely in °F ({value:g} °F is {f_as_c:.0f} °C): give its unit (\"{value:g} F\" or "
+                f"\"{value:g} C\")")
+    if value > HOTTEST_AIR:   # the readings that are a launch day's first: 300 is 300 K, 27 °C
         site = RANGES["site_temperature"]
         said = sorted([(f_as_c, "F")] + [(k_as_c, "K")] * (site.low <= k_as_c <= site.high),
                       key=lambda r: not site.low <= r[0] <= site.high)
         readings = ", ".join(f'"{value:g} {u}" is {c:.0f} °C' for c, u in said)
-        raise InputError(file, field, f"{value:g} has no unit: {value:g} °C is hotter than any launch day; give its "
-                                      f"unit ({readings}, \"{value:g} C\")")
-    if not unit and value > AMBIGUOUS_AIR:   # 45: a desert's hottest day in °C, a cool one in °F (7 °C)
-        raise InputError(file, field, f"{value:g} has no unit: {value:g} °C is a very hot day, and {value:g} °F a "
-                                      f"cool one ({f_as_c:.0f} °C); give its unit (\"{value:g} C\" or "
-                                      f"\"{value:g} F\")")
-    return RANGES["site_temperature"].check(TEMPERATURE_UNITS[unit.lower() or "c"](value), file, field)
+        return (f"{value:g} has no unit: {value:g} °C is hotter than any launch day; give its unit ({readings}, "
+                f"\"{value:g} C\")")
+    if value > AMBIGUOUS_AIR:   # 45: a desert's hottest day in °C, a cool one in °F (7 °C)
+        return (f"{value:g} has no unit: {value:g} °C is a very hot day, and {value:g} °F a cool one "
+                f"({f_as_c:.0f} °C); give its unit (\"{value:g} C\" or \"{value:g} F\")")
+    return None
 
 
 def check_density(value: float, file: str = "", field: str = "", written: str = "density = {}") -> float:

@@ -102,8 +102,8 @@ def parse(spec: str, data: dict, file: str) -> Vary:
         _refuse_a_bare_slip(spec, numbers, bare, kind, _value_at(data, steps))
     if all_bare and kind == "angle" and ":" in text:
         _refuse_radians(spec, steps[-1][0], numbers)
-    if all_bare and kind == "speed":   # a bare wind as the design reader asks it, once, before any row is swept
-        _refuse_a_bare_wind(spec, numbers, bare_unit(data, "rail_length"), ":" in text)
+    if all_bare and steps[0][0] == "launch" and steps[-1][0] in BARE_ASKED:   # asked once, before any row is swept
+        _refuse_a_bare_launch(spec, steps[-1][0], numbers, bare_unit(data, "rail_length"), ":" in text)
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
 
 
@@ -118,15 +118,25 @@ def _whole(spec: str, text: str, values, numbers, unit: str) -> tuple:
     return tuple(int(n) for n in numbers)
 
 
-def _refuse_a_bare_wind(spec: str, numbers, length_unit: str, ranged: bool) -> None:
-    """Bare wind speeds the design reader would refuse (limits.bare_wind_refused: above 20 mph, or any but 0 in an
-    inch or foot design) refused for the whole --vary: "0:10:6" was noted "bare, read in m/s", then its 10 row
-    refused "10 has no unit" in its error column, exit 0. ``ranged``: START:STOP:COUNT, else a list."""
+# The [launch] fields whose bare numbers the design reader asks the unit of (limits' rules, by the file's length
+# unit), and the unit a range is shown with: the reading most likely meant where a bare one is asked.
+BARE_ASKED = {"wind": lambda n, lu: limits.bare_wind_refused(n, lu),
+              "site_altitude": lambda n, lu: limits.bare_site_refused(n, lu),
+              "temperature": lambda n, lu: limits.bare_temperature_refused(n, lu)}
+_ASKED_UNIT = {"wind": "mph", "site_altitude": "m", "temperature": "F"}
+
+
+def _refuse_a_bare_launch(spec: str, field: str, numbers, length_unit: str, ranged: bool) -> None:
+    """Bare [launch] numbers the design reader would ask the unit of (``BARE_ASKED``) refused for the whole --vary:
+    "launch.wind=0:10:6" was noted "bare, read in m/s", then its 10 row refused "10 has no unit" in its error
+    column, exit 0; "launch.temperature=30:90:3" flew its 30 row at 30 °C, a range of °F (−1 °C there), and
+    refused the others. ``ranged``: START:STOP:COUNT, else a list."""
+    unit = "ft" if field == "site_altitude" and length_unit in limits.IMPERIAL else _ASKED_UNIT[field]
     for n in numbers:
-        refused = limits.bare_wind_refused(n, length_unit)
+        refused = BARE_ASKED[field](n, length_unit)
         if refused:
-            written = (f'in a range, on both ends: "{numbers[0]:g} mph:{numbers[-1]:g} mph:{len(numbers)}"' if ranged
-                       else "in a list, on each: \"" + ",".join(f"{x:g} mph" for x in numbers) + "\"")
+            written = (f'in a range, on both ends: "{numbers[0]:g} {unit}:{numbers[-1]:g} {unit}:{len(numbers)}"'
+                       if ranged else "in a list, on each: \"" + ",".join(f"{x:g} {unit}" for x in numbers) + "\"")
             raise _error(spec, f"{refused}; {written}")
 
 
