@@ -2,6 +2,8 @@
 spellings of units people type."""
 from __future__ import annotations
 
+import pytest
+
 from conftest import EXAMPLES
 from test_air_findings import INCH
 
@@ -23,3 +25,29 @@ def test_a_swept_bare_temperature_or_site_altitude_is_asked_once_before_any_row(
     assert code == 2 and '"0 ft,4600 ft"' in err, err
     code, out, err = run_cli("sweep", ALPHA, "--workers", "1", "--vary", "launch.temperature=0:30:3")
     assert code == 0 and out.count("go     stable") == 3, (out, err)   # °C below 32: read so, as analyze does
+
+
+def test_a_height_whose_points_may_group_thousands_is_asked_not_read_as_a_decimal(run_cli, tmp_path):
+    """`fly --site-altitude "1.400 m"` (1400 m as German or Spanish write it) flew at "site 1 m, 15.0 °C", apogee
+    379 m, where 1400 m gives 408 m. A height with points between groups of three is now asked for, in one line."""
+    from windtunnel import units
+
+    for typed, meant in (("1.400 m", '"1400 m" for 1,400 m, or "1.4 m"'), ("4.600 ft", '"4600 ft"'),
+                         ("1.524 m", '"1524 m" for 1,524 m, or "1.5240 m"'), ("1.400.000 m", '"1400000 m"')):
+        with pytest.raises(units.UnitError, match="may group thousands with a point") as refused:
+            units.parse(typed, "height", "m")
+        assert meant in str(refused.value), refused.value
+    for typed, metres in (("1400 m", 1400.0), ("1.4 m", 1.4), ("1.5240 m", 1.524), ("0.400 km", 400.0), ("1.524 km", 1524.0)):
+        assert units.parse(typed, "height", "m") == pytest.approx(metres)
+    assert units.parse("1.400 m", "length", "mm") == pytest.approx(1.4)   # a part's size, not a height: as before
+    code, out, err = run_cli("fly", ALPHA, "--site-altitude", "1.400 m")
+    assert code == 2 and out == "" and err.count("\n") == 1 and "--site-altitude: '1.400 m' may group" in err, err
+    design = tmp_path / "site.toml"
+    design.write_text(ALPHA.read_text() + '\n[launch]\nsite_altitude = "4.600 ft"\n')
+    code, out, err = run_cli("analyze", design)
+    assert code == 2 and "launch.site_altitude: '4.600 ft' may group thousands" in err, err
+    design.write_text(ALPHA.read_text() + '\n[launch]\nsite_altitude = "10 ft"\n')   # 3.048 m, written back unasked
+    code, _, err = run_cli("export", design, "-o", tmp_path / "copy.toml")
+    assert code == 0 and 'site_altitude = "3.0480 m"' in (tmp_path / "copy.toml").read_text(), err
+    code, out, err = run_cli("analyze", tmp_path / "copy.toml")
+    assert code == 0, err

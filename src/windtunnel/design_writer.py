@@ -16,6 +16,7 @@ from . import fin_overlap, tube_pod_overlap
 from .errors import InputError, printable
 from .model import FinSet, MotorMount, Rocket, Structure
 from .outputs import atomic_path
+from .units import height_number
 
 MM, G = 1000.0, 1000.0
 
@@ -111,7 +112,8 @@ def to_toml(rocket: Rocket, file: str = "<design>") -> str:
 # with their units (a bare wind, wind height, site altitude or temperature is refused or asked about in some files);
 # the angles bare degrees, as the table reads them
 LAUNCH_WRITTEN = {"rail_length": lambda v: _num(v * MM), "wind_height": lambda v: _str(f"{_num(v)} m"),
-                  "wind": lambda v: _str(f"{_num(v)} m/s"), "site_altitude": lambda v: _str(f"{_num(v)} m"),
+                  "wind": lambda v: _str(f"{_num(v)} m/s"),
+                  "site_altitude": lambda v: _str(f"{height_number(_num(v))} m"),
                   "temperature": lambda v: _str(f"{_num(v)} C"), "turbulence": lambda v: _str(f"{_num(100 * v)}%"),
                   "wind_profile": _str, "seed": str}
 
@@ -226,7 +228,8 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
         out += _recovery_size(r)
         out += [f"cd = {_num(r.cd)}" + (f"   # {r.cd_said}" if r.cd_said else "")]
         out += [f"deploy = {_str(r.deploy)}"] if r.deploy != "ejection" else []
-        out += [f"deploy_altitude = \"{r.deploy_altitude:.15g} m\""] if r.deploy_altitude is not None else []
+        out += [f"deploy_altitude = \"{height_number(f'{r.deploy_altitude:.15g}')} m\""] \
+            if r.deploy_altitude is not None else []
         out += [f"deploy_delay = {_num(r.deploy_delay)}   # s from its event to its opening"] if r.deploy_delay else []
         out += [""]
     for i, lug in enumerate(rocket.lugs):

@@ -202,6 +202,8 @@ def parse(value, kind: str, default_unit: str) -> float:
         raise UnitError(f"expected {a} {kind} (a number or a string such as \"{EXAMPLES.get(kind, '24.8 mm')}\"), "
                         f"got {value!r}")
     number, written = _quantity(value, EXAMPLES[kind])
+    if kind == "height":
+        _refuse_point_thousands(value, default_unit)
     if written is None and "/" in _ascii_fractions(value) and default_unit in _NO_FRACTIONS:
         raise UnitError(f"{value!r} is a fraction with no unit, where a bare number is {default_unit}: give its "
                         f"unit (\"{value.strip()} {FRACTION_UNIT.get(kind, default_unit)}\")")
@@ -209,6 +211,36 @@ def parse(value, kind: str, default_unit: str) -> float:
     if unit not in table:
         raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)}){_case_kept(unit)}")
     return _finite(number * table[unit], value)
+
+
+# Points between groups of three, as German, Spanish or Italian write thousands ("1.400 m" for 1400 m), with no
+# decimal part: a height above sea level or the ground is given to the metre or foot, not the millimetre (in km or
+# miles three decimals are that metre).
+_GROUPED_BY_POINTS = re.compile(r"\s*[-+]?[1-9]\d{0,2}(?:\.\d{3})+(?![\d.])")
+
+
+def height_number(text: str) -> str:
+    """A height's number as written out, with a zero added where its points would be asked about
+    (``_refuse_point_thousands``): "3.048" (10 ft in m) → "3.0480", which reads back the same."""
+    return f"{text}0" if _GROUPED_BY_POINTS.fullmatch(text) else text
+
+
+def _refuse_point_thousands(value: str, default_unit: str) -> None:
+    """A ``UnitError`` for a height whose number may group thousands with points ("1.400 m": 1.4 m, or 1400 m?),
+    asked rather than read as 1.4 m: a site typed so flew at sea level, 7.7 % lower than at 1400 m."""
+    grouped = _GROUPED_BY_POINTS.match(value)
+    if not grouped:
+        return
+    digits, unit = grouped.group(0).strip(), _canonical(value[grouped.end():].strip() or default_unit)
+    if unit not in ("m", "ft"):   # "1.524 km" is to the metre: a decimal point, never 1524 km
+        return
+    thousands = digits.replace(".", "")
+    said = (f"{value.strip()!r} may group thousands with a point: write \"{thousands} {unit}\" for "
+            f"{int(thousands):,} {unit}")
+    if digits.count(".") == 1:   # one point may be a decimal one too ("1.524" kept as "1.5240")
+        decimal = f"{float(digits):g}" if f"{float(digits):g}" != digits.lstrip("+") else f"{digits}0"
+        said += f", or \"{decimal} {unit}\" if the point is a decimal one"
+    raise UnitError(said)
 
 
 def _case_kept(unit: str) -> str:
