@@ -37,7 +37,8 @@ def test_a_height_whose_points_may_group_thousands_is_asked_not_read_as_a_decima
         with pytest.raises(units.UnitError, match="may group thousands with a point") as refused:
             units.parse(typed, "height", "m")
         assert meant in str(refused.value), refused.value
-    for typed, metres in (("1400 m", 1400.0), ("1.4 m", 1.4), ("1.5240 m", 1.524), ("0.400 km", 400.0), ("1.524 km", 1524.0)):
+    for typed, metres in (("1400 m", 1400.0), ("1.4 m", 1.4), ("1.5240 m", 1.524), ("0.400 km", 400.0),
+                          ("1.524 km", 1524.0)):
         assert units.parse(typed, "height", "m") == pytest.approx(metres)
     assert units.parse("1.400 m", "length", "mm") == pytest.approx(1.4)   # a part's size, not a height: as before
     code, out, err = run_cli("fly", ALPHA, "--site-altitude", "1.400 m")
@@ -51,3 +52,31 @@ def test_a_height_whose_points_may_group_thousands_is_asked_not_read_as_a_decima
     assert code == 0 and 'site_altitude = "3.0480 m"' in (tmp_path / "copy.toml").read_text(), err
     code, out, err = run_cli("analyze", tmp_path / "copy.toml")
     assert code == 0, err
+
+
+def test_everyday_spellings_of_units_are_read_and_an_unknown_one_is_named(run_cli):
+    """`--wind "10 km/hr"`, `"5 m/sec"`, `"5 m s^-1"`, `--rail "36 in."`, `--angle "10º"` (º: a Spanish keyboard's
+    degree), `--temperature "86 degF"`, `"30 celsius"` were each "unknown unit"; a slip or a unit of another quantity
+    ("10 knts", "15 ft" for a wind) listed the known units only. They are read now, or named."""
+    from windtunnel import limits, units
+
+    for typed, kind, si in (("10 km/hr", "speed", 10 / 3.6), ("10 kmph", "speed", 10 / 3.6), ("5 m/sec", "speed", 5),
+                            ("5 m s^-1", "speed", 5), ("5 ms-1", "speed", 5), ("15 ft/sec", "speed", 4.572),
+                            ("10 mi/h", "speed", 4.4704), ("36 in.", "length", 0.9144), ("2 lbs.", "mass", 0.90718474),
+                            ("10º", "angle", 10)):
+        assert units.parse(typed, kind, "m") == pytest.approx(si), typed
+    for typed, celsius in (("86 degF", 30), ("30 deg C", 30), ("30 ºC", 30), ("86 fahrenheit", 30),
+                           ("30 celsius", 30), ("300 kelvin", 26.85)):
+        assert limits.temperature_c(typed) == pytest.approx(celsius), typed
+    for typed, kind, said in (("10 knts", "speed", "did you mean 'knots'?"), ("8 gr", "mass", "did you mean 'g'?"),
+                              ("15 ft", "speed", "ft is a unit of length, not of speed"),
+                              ("8 mm", "mass", "mm is a unit of length, not of mass")):
+        with pytest.raises(units.UnitError, match="unknown") as refused:
+            units.parse(typed, kind, "m")
+        assert str(refused.value).endswith(said), refused.value
+    for typed, kind in (("10 mhp", "speed"), ("1 km", "length"), ("1 yd", "length")):   # no misleading hint
+        with pytest.raises(units.UnitError) as refused:
+            units.parse(typed, kind, "m")
+        assert str(refused.value).endswith(")"), refused.value
+    code, out, err = run_cli("analyze", ALPHA, "--wind", "10 knts")
+    assert code == 2 and out == "" and err.count("\n") == 1 and "did you mean 'knots'?" in err, err

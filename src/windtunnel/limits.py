@@ -186,6 +186,11 @@ HOTTEST_AIR = 50.0   # °C: a bare number above it is no launch day's (the hotte
 AMBIGUOUS_AIR = 32.0
 TEMPERATURE_UNITS = {"c": lambda t: t, "°c": lambda t: t, "f": lambda t: (t - 32.0) * 5.0 / 9.0,
                       "°f": lambda t: (t - 32.0) * 5.0 / 9.0, "k": lambda t: t - 273.15}
+# The same scales as people also write them ("30 degC", "86 fahrenheit"; º, U+00BA, for ° on Spanish keyboards)
+TEMPERATURE_UNITS.update({f"{pre}{scale}": TEMPERATURE_UNITS[scale[-1]] for scale in ("c", "f") for pre in
+                          ("º", "deg", "deg ", "° ", "º ")})
+TEMPERATURE_UNITS.update({"celsius": TEMPERATURE_UNITS["c"], "fahrenheit": TEMPERATURE_UNITS["f"],
+                          "kelvin": TEMPERATURE_UNITS["k"]})
 
 
 def temperature_c(raw, file: str = "", field: str = "", length_unit: str | None = None) -> float:

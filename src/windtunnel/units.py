@@ -58,7 +58,12 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "″": "in", "”
            "radian": "rad", "radians": "rad", "sec": "s", "secs": "s",
            "seconds": "s", "second": "s", "msec": "ms", "millisecond": "ms", "milliseconds": "ms", "mins": "min",
            "minute": "min", "minutes": "min", "kilometre": "km", "kilometres": "km", "kilometer": "km",
-           "kilometers": "km", "mile": "mi", "miles": "mi"}
+           "kilometers": "km", "mile": "mi", "miles": "mi",
+           # everyday spellings refused before ("10 km/hr", "5 m/sec", "36 in.", "10º" on a Spanish keyboard)
+           "km/hr": "km/h", "km/hour": "km/h", "kmph": "km/h", "m/sec": "m/s", "m s^-1": "m/s", "m s-1": "m/s",
+           "m·s⁻¹": "m/s", "m s⁻¹": "m/s", "ms^-1": "m/s", "ms-1": "m/s", "ft/sec": "ft/s", "mi/h": "mph",
+           "mi/hr": "mph", "in.": "in", "ft.": "ft", "oz.": "oz", "lb.": "lb", "lbs.": "lb", "º": "°", "deg.": "deg",
+           "degs": "deg"}
 # Units are read in any case ("10 MPH", "5 M/S", "24.8 MM": each unit's symbols are unlike in lower case), but for a
 # capital letter alone that is another symbol: M is mega (and the nautical mile), G giga (and g, an acceleration):
 # "3 M" and "45 G" are refused, not read as metres and grams.
@@ -209,8 +214,21 @@ def parse(value, kind: str, default_unit: str) -> float:
                         f"unit (\"{value.strip()} {FRACTION_UNIT.get(kind, default_unit)}\")")
     unit = _canonical(written or default_unit)
     if unit not in table:
-        raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)}){_case_kept(unit)}")
+        raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)})"
+                        f"{_case_kept(unit) or _unit_hint(unit, kind)}")
     return _finite(number * table[unit], value)
+
+
+def _unit_hint(unit: str, kind: str) -> str:
+    """What an unknown unit of ``kind`` most likely is: a unit of another quantity ("5 ft" for a wind: a length),
+    or a slip of a letter from one of this kind's ("10 knts": knots); "" for neither."""
+    other = next((k for k, t in KINDS.items() if unit in t and k != kind), None)
+    if other:   # (km for a length is a height's, and no slip of a letter: no hint)
+        return "" if {other, kind} == {"length", "height"} else f"; {unit} is a unit of {other}, not of {kind}"
+    near = nearest_unit(unit, kind) if unit.strip() else None
+    # a slip of a letter only ("mhp" is no "mps", the one difflib names), and no quote mark for a letter ("5 g")
+    close = near and _edits(unit.lower(), near) <= max(1, len(unit) // 3) and any(c.isalpha() for c in near)
+    return f"; did you mean {near!r}?" if close else ""
 
 
 # Points between groups of three, as German, Spanish or Italian write thousands ("1.400 m" for 1400 m), with no
