@@ -120,9 +120,8 @@ def _whole(spec: str, text: str, values, numbers, unit: str) -> tuple:
 
 # The [launch] fields whose bare numbers the design reader asks the unit of (limits' rules, by the file's length
 # unit), and the unit a range is shown with: the reading most likely meant where a bare one is asked.
-BARE_ASKED = {"wind": lambda n, lu: limits.bare_wind_refused(n, lu),
-              "site_altitude": lambda n, lu: limits.bare_site_refused(n, lu),
-              "temperature": lambda n, lu: limits.bare_temperature_refused(n, lu)}
+BARE_ASKED = {"wind": limits.bare_wind_refused, "site_altitude": limits.bare_site_refused,
+              "temperature": limits.bare_temperature_refused}
 _ASKED_UNIT = {"wind": "mph", "site_altitude": "m", "temperature": "F"}
 
 
