@@ -80,3 +80,16 @@ def test_everyday_spellings_of_units_are_read_and_an_unknown_one_is_named(run_cl
         assert str(refused.value).endswith(")"), refused.value
     code, out, err = run_cli("analyze", ALPHA, "--wind", "10 knts")
     assert code == 2 and out == "" and err.count("\n") == 1 and "did you mean 'knots'?" in err, err
+
+
+def test_a_delay_written_bare_in_milliseconds_is_named(run_cli, tmp_path):
+    """`[motor] delay = 5000` (5 s in ms) was "5000 s is outside 0–60 s" with no word of the unit; it now asks
+    'did you mean "5000 ms" (5 s)?'. A bare 70 (no delay in ms either: 0.07 s) is refused as before."""
+    text = ALPHA.read_text()
+    assert 'file = "Estes_C6.eng"' in text
+    for delay, said in (("5000", 'motor.delay: 5000 s is outside 0–60 s (an ejection delay); did you mean "5000 ms" '
+                                 '(5 s)?'), ("70", "motor.delay: 70 s is outside 0–60 s (an ejection delay)\n")):
+        design = tmp_path / f"d{delay}.toml"
+        design.write_text(text.replace('file = "Estes_C6.eng"', f'designation = "C6"\ndelay = {delay}'))
+        code, out, err = run_cli("analyze", design)
+        assert code == 2 and err.endswith(said if said.endswith("\n") else said + "\n"), err
