@@ -58,7 +58,12 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "″": "in", "”
            "radian": "rad", "radians": "rad", "sec": "s", "secs": "s",
            "seconds": "s", "second": "s", "msec": "ms", "millisecond": "ms", "milliseconds": "ms", "mins": "min",
            "minute": "min", "minutes": "min", "kilometre": "km", "kilometres": "km", "kilometer": "km",
-           "kilometers": "km", "mile": "mi", "miles": "mi"}
+           "kilometers": "km", "mile": "mi", "miles": "mi",
+           # everyday spellings refused before ("10 km/hr", "5 m/sec", "36 in.", "10º" on a Spanish keyboard)
+           "km/hr": "km/h", "km/hour": "km/h", "kmph": "km/h", "m/sec": "m/s", "m s^-1": "m/s", "m s-1": "m/s",
+           "m·s⁻¹": "m/s", "m s⁻¹": "m/s", "ms^-1": "m/s", "ms-1": "m/s", "ft/sec": "ft/s", "mi/h": "mph",
+           "mi/hr": "mph", "in.": "in", "ft.": "ft", "oz.": "oz", "lb.": "lb", "lbs.": "lb", "º": "°", "deg.": "deg",
+           "degs": "deg"}
 # Units are read in any case ("10 MPH", "5 M/S", "24.8 MM": each unit's symbols are unlike in lower case), but for a
 # capital letter alone that is another symbol: M is mega (and the nautical mile), G giga (and g, an acceleration):
 # "3 M" and "45 G" are refused, not read as metres and grams.
@@ -202,13 +207,58 @@ def parse(value, kind: str, default_unit: str) -> float:
         raise UnitError(f"expected {a} {kind} (a number or a string such as \"{EXAMPLES.get(kind, '24.8 mm')}\"), "
                         f"got {value!r}")
     number, written = _quantity(value, EXAMPLES[kind])
+    if kind == "height":
+        _refuse_point_thousands(value, default_unit)
     if written is None and "/" in _ascii_fractions(value) and default_unit in _NO_FRACTIONS:
         raise UnitError(f"{value!r} is a fraction with no unit, where a bare number is {default_unit}: give its "
                         f"unit (\"{value.strip()} {FRACTION_UNIT.get(kind, default_unit)}\")")
     unit = _canonical(written or default_unit)
     if unit not in table:
-        raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)}){_case_kept(unit)}")
+        raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)})"
+                        f"{_case_kept(unit) or _unit_hint(unit, kind)}")
     return _finite(number * table[unit], value)
+
+
+def _unit_hint(unit: str, kind: str) -> str:
+    """What an unknown unit of ``kind`` most likely is: a unit of another quantity ("5 ft" for a wind: a length),
+    or a slip of a letter from one of this kind's ("10 knts": knots); "" for neither."""
+    other = next((k for k, t in KINDS.items() if unit in t and k != kind), None)
+    if other:   # (km for a length is a height's, and no slip of a letter: no hint)
+        return "" if {other, kind} == {"length", "height"} else f"; {unit} is a unit of {other}, not of {kind}"
+    near = nearest_unit(unit, kind) if unit.strip() else None
+    # a slip of a letter only ("mhp" is no "mps", the one difflib names), and no quote mark for a letter ("5 g")
+    close = near and _edits(unit.lower(), near) <= max(1, len(unit) // 3) and any(c.isalpha() for c in near)
+    return f"; did you mean {near!r}?" if close else ""
+
+
+# Points between groups of three, as German, Spanish or Italian write thousands ("1.400 m" for 1400 m), with no
+# decimal part: a height above sea level or the ground is given to the metre or foot, not the millimetre (in km or
+# miles three decimals are that metre).
+_GROUPED_BY_POINTS = re.compile(r"\s*[-+]?[1-9]\d{0,2}(?:\.\d{3})+(?![\d.])")
+
+
+def height_number(text: str) -> str:
+    """A height's number as written out, with a zero added where its points would be asked about
+    (``_refuse_point_thousands``): "3.048" (10 ft in m) → "3.0480", which reads back the same."""
+    return f"{text}0" if _GROUPED_BY_POINTS.fullmatch(text) else text
+
+
+def _refuse_point_thousands(value: str, default_unit: str) -> None:
+    """A ``UnitError`` for a height whose number may group thousands with points ("1.400 m": 1.4 m, or 1400 m?),
+    asked rather than read as 1.4 m: a site typed so flew at sea level, 7.7 % lower than at 1400 m."""
+    grouped = _GROUPED_BY_POINTS.match(value)
+    if not grouped:
+        return
+    digits, unit = grouped.group(0).strip(), _canonical(value[grouped.end():].strip() or default_unit)
+    if unit not in ("m", "ft"):   # "1.524 km" is to the metre: a decimal point, never 1524 km
+        return
+    thousands = digits.replace(".", "")
+    said = (f"{value.strip()!r} may group thousands with a point: write \"{thousands} {unit}\" for "
+            f"{int(thousands):,} {unit}")
+    if digits.count(".") == 1:   # one point may be a decimal one too ("1.524" kept as "1.5240")
+        decimal = f"{float(digits):g}" if f"{float(digits):g}" != digits.lstrip("+") else f"{digits}0"
+        said += f", or \"{decimal} {unit}\" if the point is a decimal one"
+    raise UnitError(said)
 
 
 def _case_kept(unit: str) -> str:
