@@ -93,3 +93,15 @@ def test_a_delay_written_bare_in_milliseconds_is_named(run_cli, tmp_path):
         design.write_text(text.replace('file = "Estes_C6.eng"', f'designation = "C6"\ndelay = {delay}'))
         code, out, err = run_cli("analyze", design)
         assert code == 2 and err.endswith(said if said.endswith("\n") else said + "\n"), err
+
+
+def test_a_delay_option_written_bare_in_milliseconds_is_named_as_the_design_field_is(run_cli):
+    """`fly --delay 5000` got click's "5000.0 is not in the range 0.0<=x<=60.0." while `[motor] delay = 5000` asks
+    'did you mean "5000 ms" (5 s)?'; the option now asks the same, by the same rule (limits.bare_ms_meant): a bare
+    70 (0.07 s as ms) keeps click's range message, and `--dt 5` (5 ms is under a second) gets no such hint."""
+    code, out, err = run_cli("fly", ALPHA, "--delay", "5000")
+    said = "'--delay': 5000 s is outside 0–60 s; did you mean \"5000 ms\" (5 s)?"
+    assert code == 2 and out == "" and said in err, err
+    for option, value in (("--delay", "70"), ("--dt", "5")):
+        code, out, err = run_cli("fly", ALPHA, option, value)
+        assert code == 2 and "is not in the range" in err and "did you mean" not in err, err

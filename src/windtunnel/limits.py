@@ -304,6 +304,16 @@ def bare_wind_refused(speed: float, length_unit: str | None = None) -> str | Non
     return None
 
 
+def bare_ms_meant(bare: float, low: float, high: float) -> str | None:
+    """'did you mean "5000 ms" (5 s)?' for a time written bare (in seconds) outside ``low``–``high`` s whose reading
+    in milliseconds is a whole second or more inside it, else None (a bare 70 is no 0.07 s delay): one rule for a
+    design's ``delay = 5000`` and ``--delay 5000``."""
+    ms = abs(bare) * units.TIME["ms"]
+    if abs(bare) == 0 or low <= abs(bare) <= high or ms < 1 or not low <= ms <= high:
+        return None
+    return f'did you mean "{bare:g} ms" ({bare * units.TIME["ms"]:g} s)?'
+
+
 # The readings a bare or mistyped length could have been meant in, for "did you mean" hints; a height above the
 # ground is measured in metres or feet (200 in a mm file is no "200 in" wind height: it is 200 ft, if anything)
 READINGS = ("mm", "cm", "m", "in", "ft")

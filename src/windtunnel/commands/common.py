@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from .. import units
+from .. import limits, units
 from ..errors import InputError, printable
 
 
@@ -45,6 +45,14 @@ class Seconds(_WithUnit):
     """A time, bare in seconds or with its unit ("5", "5 s", "5 sec", "5000 ms"), in seconds, as the other options
     take their units; an unknown unit ("5 h") refused in one line rather than read as seconds."""
     name, kind, unit = "seconds", "time", "s"
+
+    def convert(self, value, param, ctx):
+        bare = _bare(value)
+        # milliseconds written bare ("--delay 5000"), asked as a design's "delay = 5000" is (limits.bare_ms_meant)
+        if bare is not None and self.min is not None and self.max is not None \
+                and (meant := limits.bare_ms_meant(bare, self.min, self.max)):
+            self.fail(f"{bare:g} s is outside {self.min:g}–{self.max:g} s; {meant}", param, ctx)
+        return super().convert(value, param, ctx)
 
 
 class Degrees(_WithUnit):

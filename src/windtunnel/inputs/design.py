@@ -249,11 +249,9 @@ class _Table:
             raise self.error(key, limits.implausible_length(abs(number), written, limits.RANGES[limit],
                                                             limits.READINGS_OF.get(limit, limits.READINGS)))
         bare, span = _bare(raw), limits.RANGES.get(limit)
-        # milliseconds written bare ("delay = 5000"): a whole second or more as ms, never a 0.07 s delay for 70
-        if kind == "time" and span and bare is not None and not _within(abs(value), span) \
-                and abs(value) * units.TIME["ms"] >= 1 and _within(abs(value) * units.TIME["ms"], span):
-            raise self.error(key, f"{bare:g} s is outside {span.low:g}–{span.high:g} s ({span.what}); did you mean "
-                                  f"\"{bare:g} ms\" ({bare * units.TIME['ms']:g} s)?")
+        # milliseconds written bare ("delay = 5000"), as --delay 5000 is asked (common.Seconds)
+        if kind == "time" and span and bare is not None and (meant := limits.bare_ms_meant(bare, *span.bounds)):
+            raise self.error(key, f"{bare:g} s is outside {span.low:g}–{span.high:g} s ({span.what}); {meant}")
         self._limit(key, value, limit, (kind, units.split(raw, unit)[1]) if kind == "mass" else None)
         return value
 
