@@ -105,3 +105,19 @@ def test_a_delay_option_written_bare_in_milliseconds_is_named_as_the_design_fiel
     for option, value in (("--delay", "70"), ("--dt", "5")):
         code, out, err = run_cli("fly", ALPHA, option, value)
         assert code == 2 and "is not in the range" in err and "did you mean" not in err, err
+
+
+def test_an_infill_takes_the_percent_sign_as_turbulence_does(run_cli):
+    """`--infill "20%"` was refused "'20%' is not a valid float" while `--turbulence "10%"` takes the sign; both now
+    read it by one rule (units.percent): "20%" is the print a bare 20 is (a bare number from 1 up a percentage, as
+    --turbulence reads one), and a word that is no percentage is refused naming the form."""
+    import json
+    mesh = ("analyze", EXAMPLES.parent / "meshes" / "alpha.stl", "--material", "PLA", "--wall", "1.2 mm", "--json")
+    launches = []
+    for infill in ("20%", "20"):
+        code, out, err = run_cli(*mesh, "--infill", infill)
+        assert code == 0, err
+        launches.append(json.loads(out)["launch"])
+    assert launches[0] == launches[1] and launches[0]["mass"] > 0
+    code, out, err = run_cli(*mesh, "--infill", "20 pc")
+    assert code == 2 and "'--infill': expected a percentage such as \"20%\" or 20, got '20 pc'" in err, err

@@ -181,6 +181,17 @@ def bearing(value) -> float:
                         "compass point (W, NNE, …)") from None
 
 
+def percent(raw) -> tuple[float, bool]:
+    """A percentage as typed, --turbulence's and --infill's alike: (its number, whether it was written with the
+    sign): "20%" and "20 %" are (20.0, True), a bare 20 or "20" (20.0, False); what a bare number means is the
+    caller's. ValueError for anything else (true, [10], "20 pc")."""
+    if isinstance(raw, str) and raw.strip().endswith("%"):
+        return float(raw.strip()[:-1]), True
+    if isinstance(raw, bool) or not isinstance(raw, (int, float, str)):
+        raise ValueError(raw)
+    return float(raw), False
+
+
 def height_text(metres: float) -> str:
     """A height above the ground as shown, to 0.1 m: "10.1 m" for the 33 ft (10.0584 m) of an anemometer, "10 m"."""
     return f"{round(metres, 1):g} m"

@@ -27,6 +27,20 @@ class Finite(click.FloatRange):
         return "" if self.min is None and self.max is None else super()._describe_range()
 
 
+class Percent(Finite):
+    """A percentage, "20%" or a bare 20, in percent: the sign read as --turbulence reads it (``units.percent``), a
+    bare number from 1 up a percentage as there (one below 1 is the caller's: --infill refuses a slicer's 0.2)."""
+    name = "percentage"
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, str):
+            try:
+                value = units.percent(value)[0]
+            except ValueError:
+                self.fail(f"expected a percentage such as \"20%\" or 20, got {value!r}", param, ctx)
+        return super().convert(value, param, ctx)
+
+
 class _WithUnit(Finite):
     """A ``Finite`` bare in ``unit`` or with its unit of ``kind`` as ``units.parse`` reads one, in ``unit``; an
     unknown unit refused in one line rather than read as ``unit``."""
@@ -229,7 +243,7 @@ def input_options(f):
         click.option("--density", help='Mesh: solid density, kg/m³, or with its unit ("1.24 g/cm3", "0.045 lb/in3").'),
         click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm" (a bare number '
                      'is in mm).'),
-        click.option("--infill", type=Finite(0, 100), help="Mesh, 3D print: infill percentage."),
+        click.option("--infill", type=Percent(0, 100), help='Mesh, 3D print: infill percentage, e.g. "20%" or 20.'),
         click.option("--mass", "mass_text",
                      help='Mesh: the weighed mass of what the mesh shows, e.g. "85 g" (a bare number is in grams; '
                           '--with parts are added).'),

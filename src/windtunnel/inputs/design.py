@@ -1712,15 +1712,9 @@ def turbulence_fraction(raw, file: str, field: str, wind: float | None = None) -
     said by ``turbulence_note``); a bare fraction past the range (0.9: 90 %, or 0.9 %?) is refused. A speed ("5 m/s",
     the gusts' own) is refused with the intensity it reads as over ``wind`` (m/s, the day's; None: not known)."""
     try:
-        percent = isinstance(raw, str) and raw.strip().endswith("%")
-        if percent:
-            value = float(raw.strip()[:-1]) / 100.0
-        elif isinstance(raw, bool) or not isinstance(raw, (int, float, str)):   # true, [10], {…}: no number
-            raise ValueError
-        else:
-            value = float(raw)
-            percent = value >= 1
-            value = value / 100.0 if percent else value
+        value, percent = units.percent(raw)   # (true, [10], {…}: no number)
+        percent = percent or value >= 1   # a bare number from 1 up is a percentage, below 1 a fraction
+        value = value / 100.0 if percent else value
     except ValueError:
         raise InputError(file, field, f"expected a turbulence intensity such as \"10%\" or 0.1, got {raw!r}"
                                       + _gust_reading(raw, wind)) from None
