@@ -418,3 +418,30 @@ def test_a_table_to_a_pipe_keeps_one_line_a_row(run_cli, monkeypatch):
     code, shown, err = run_cli("batch", EXAMPLES / "alpha.toml", EXAMPLES / "unstable.toml", "--workers", "1")
     assert code == 0, err
     assert len(shown.splitlines()) == 3 and len(shown.splitlines()[2]) > 100
+
+
+REAL_MESH = ROOT.parent / "shared" / "reference" / "realmesh" / "epr1_sestava.stl"   # a student's C6-3 rocket
+
+
+def test_batch_motor_flies_every_file_as_analyze_motor_does(run_cli, tmp_path):
+    """`batch` had no --motor: a class's bare meshes were each INCOMPLETE "no motor". Now each row is analyze FILE
+    --motor M's (the mesh gets its rail exit and flight), and a design's own motor is said to be replaced."""
+    files = [REAL_MESH if REAL_MESH.exists() else ROOT / "meshes" / "alpha.stl", EXAMPLES / "alpha.toml"]
+    out = tmp_path / "r.json"
+    code, _, err = run_cli("batch", *files, "--motor", "C6-3", "--material", "PLA", "--workers", "1", "-o", out)
+    assert code == 0, err
+    rows = json.loads(out.read_text())["rows"]
+    for row, path in zip(rows, files):
+        mesh = ("--material", "PLA") if path.suffix == ".stl" else ()
+        code, said, err = run_cli("analyze", path, "--motor", "C6-3", *mesh, "--json")
+        assert code == 0, err
+        said = json.loads(said)
+        assert row["ready"] == said["ready"] != "incomplete" and row["verdict"] == said["verdict"]
+        assert row["failed_checks"].split() == [c["name"] for c in said["checks"] if c["status"] == "fail"]
+        assert row["warning_count"] == len(said["warnings"])
+        for key in ("launch", "burnout", "rail_exit", "at_max_mach"):
+            assert row[f"{key}_margin_cal"] == said[key]["margin_cal"], key
+        assert row["rail_exit_speed"] == said["rail_exit"]["speed"]
+    assert rows[0]["motor"] == "C6-3" and rows[1]["motor"] == "C6-3, in place of the file's C6"
+    code, _, err = run_cli("batch", *files, "--motor", "C7-3", "--workers", "1")
+    assert code == 2 and err.count("\n") == 1 and "--motor" in err and "C7-3" in err, err

@@ -987,8 +987,8 @@ class Rocket:
     @property
     def motor_advice(self) -> str:
         """How to add a motor, for the warning and check that miss one: the input's own way, and the option the
-        commands that print them (analyze, report) and fly take, for a user trying motors out."""
-        return f"{self.where_a_motor_goes}, or --motor C6-5 with analyze, report or fly"
+        commands that print them (analyze, report) and fly and batch take, for a user trying motors out."""
+        return f"{self.where_a_motor_goes}, or --motor C6-5 with analyze, report, fly or batch"
 
     @cached_property
     def reference_diameter(self) -> float:

@@ -22,10 +22,14 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text", "wind_limit_text", "u
 @click.option("--report-dir", type=click.Path(file_okay=False), metavar="DIR",
               help="Also write each file's report PDF into DIR (made if missing, in a folder that exists), named "
                    "after the file.")
+@click.option("--motor", "motor_specs", multiple=True, metavar="[STAGE=]MOTOR",
+              help='Fly every file on this motor, as analyze FILE --motor MOTOR: "C6-5", a .eng/.rse file, or '
+                   "FILE:DESIGNATION; it replaces a file's own motor (the row's motor column names both); a staged "
+                   "file takes one per stage: --motor 1=C6-7 --motor 2=C6-0.")
 @paper_option("Paper size of the reports.")
 @engine_options
-def command(files, output, as_json, report_dir, paper, workers, scheduler, timeout, mach, min_margin, max_margin,
-            rail_text, wind_limit_text, **mesh):
+def command(files, output, as_json, report_dir, paper, workers, scheduler, timeout, motor_specs, mach, min_margin,
+            max_margin, rail_text, wind_limit_text, **mesh):
     """Analyse FILES (designs, meshes, .ork; folders and quoted globs too): one row each, errors in their row."""
     from ..studies import batch, engine
     from ..studies.rows import BATCH_COLUMNS, columns
@@ -43,6 +47,9 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
         raise InputError("", "--rail", f'{rail_text!r} has no unit, and the files of a batch have their own length '
                          f'units: give one ({rail_readings(float(rail_text))})')
     check_table_target(output, paths)
+    if motor_specs:   # a motor not found is one line before the batch, not every row's error
+        from .common import stage_motors
+        stage_motors(motor_specs)
     _check_mesh_options(paths, {k: v for k, v in mesh.items() if v is not None})
     _say_bare_turbulence(paths)
     reports = [None] * len(paths)
@@ -71,21 +78,23 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
                                  wind_limit=analyze_command.wind_limit(wind_limit_text),
                                  rail_length=rail_length(rail_text), rail_given=rail_text is not None, paper=paper,
                                  mesh={k: v for k, v in mesh.items() if v is not None},
-                                 typed=dict(rail_text=rail_text, wind_limit_text=wind_limit_text))
+                                 typed=dict(rail_text=rail_text, wind_limit_text=wind_limit_text),
+                                 motors=tuple(motor_specs))
     items = [(i, str(p), r) for i, (p, r) in enumerate(zip(paths, reports))]
     rows = engine.run(batch.run_chunk, lambda chunk: (chunk, options), items, workers=workers, scheduler=scheduler,
                       progress=not as_json, timeout=timeout, label="batch")
     for row, path in zip(rows, paths):
         row["file"] = str(path)
     # the same columns whether or not a file was read (an all-failed batch had file, name, error alone)
-    names = columns(rows, ("file", "name"), BATCH_COLUMNS + (("report",) if report_dir else ()))
+    first = ("file", "name", "motor") if motor_specs else ("file", "name")   # (--motor: the motor each flew)
+    names = columns(rows, first, BATCH_COLUMNS + (("report",) if report_dir else ()))
     document = {"columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
         write_table(output, rows, names, document)
     if as_json:
         click.echo(to_json(document))
     else:
-        click.echo(study_table(rows, columns(rows, ("file", "name")), ["file", "name"], output, files=True))
+        click.echo(study_table(rows, columns(rows, first), list(first), output, files=True))
     if output or report_dir:
         wrote = " and ".join(p for p in (output, report_dir and f"the reports in {report_dir}") if p)
         click.echo(wrote_line(wrote, rows, "files"), err=True)

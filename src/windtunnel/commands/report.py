@@ -77,7 +77,8 @@ def command_line(path, output, given: dict) -> str:
     words = ["windtunnel", "report", str(path), "-o", str(output)]
     for name, value in given.items():
         if value is not None and value != params[name].default:
-            words += [max(params[name].opts, key=len), str(value)]
+            for each in value if isinstance(value, (tuple, list)) else (value,):   # (--motor: one a stage)
+                words += [max(params[name].opts, key=len), str(each)]
     return " ".join(map(shlex.quote, words))
 
 

@@ -18,6 +18,7 @@ class BatchOptions(Conditions):
     paper: str = "a4"
     mesh: dict = field(default_factory=dict)   # the mesh options given (--units, --axis, …), for meshes only
     typed: dict = field(default_factory=dict)  # --rail and --wind-limit as typed ("3 ft"), for the reports
+    motors: tuple = ()   # --motor as typed ("C6-5", "2=C6-0"): every file flown on it, as analyze FILE --motor
 
 
 def suffixes() -> set[str]:
@@ -206,6 +207,10 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     cell, others = "", None   # (others: None for a report that is no .ork's)
     try:
         given = options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}
+        if options.motors:   # analyze's own judgement of FILE --motor M (its other .ork configurations not flown on M)
+            rocket, result, motor = on_motor(path, given, options)
+            return _with_report({"name": rocket.name, **analysis_row(result), "motor": motor}, path, report, given,
+                                options, "")
         rocket = load(path, **given)
         refuse_implausible(rocket, str(path), "units" in given)   # what analyze refuses is this row's error
         if path.suffix.lower() == ".toml":   # a design's own [launch] rail and site, as analyze
@@ -225,6 +230,12 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     if cell:   # a warning of its row, counted with the others
         row["other_configurations"] = cell
         row["warning_count"] += 1
+    return _with_report(row, path, report, given, options, others)
+
+
+def _with_report(row: dict, path: Path, report: Path | None, given: dict, options: BatchOptions, others) -> dict:
+    """``row`` with its report written (its path in ``report``), or the report's failure as its error."""
+    from .rows import failure
     if report is not None:
         try:   # as report -o refuses a read-only report, a folder of that name, …: this row's error
             write_report(path, report, given, options, others)
@@ -232,6 +243,37 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         except Exception as exc:   # noqa: BLE001
             row["error"] = f"report: {failure(exc)}"
     return row
+
+
+def on_motor(path: Path, given: dict, options: BatchOptions):
+    """(the Rocket of ``path`` on the batch's --motor, its Analysis, the row's ``motor`` cell) as ``analyze FILE
+    --motor M`` loads (commands.common.motored: the one resolver and placing) and judges it (analyze.judged: its
+    design's [launch], an .ork's saved wind, a staged file's stages); the cell names the motor flown and the file's
+    own one it replaces."""
+    from ..commands import analyze as analyze_command
+    from ..commands.common import motored
+    from ..commands.report import INPUT_OPTIONS
+    from ..inputs import MESH_SUFFIXES, load, staged
+    from ..plausibility import refuse_implausible
+    rocket = motored(path, given, options.motors)
+    refuse_implausible(rocket, str(path), "units" in given)
+    inputs = {name: given.get(name) for name in INPUT_OPTIONS}
+    result, _ = analyze_command.judged(path, rocket, inputs, options.motors, mach=options.mach,
+                                       min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
+    cell = " ".join(options.motors)
+    if path.suffix.lower() in MESH_SUFFIXES:   # (a bare mesh carries none: batch pairs it with no --with file)
+        return rocket, result, cell
+    if staged.flies_staged(path):
+        return rocket, result, f"{cell}, in place of the file's own motors"
+    own = load(path).motor
+    if own is not None and _named(own) != _named(rocket.motor):
+        cell += f", in place of the file's {_named(own)}"
+    return rocket, result, cell
+
+
+def _named(mount) -> str:
+    """A motor mount's motor as a row names it: "C6-5" (its designation alone where it has no delay)."""
+    return mount.motor.designation + ("" if mount.delay is None else f"-{mount.delay:g}")
 
 
 def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions, others: str | None = None) -> None:
@@ -245,10 +287,11 @@ def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions, ot
     from ..present import report as report_mod
     check_target(report, "--report-dir", (path,))
     inputs = {name: mesh.get(name) for name in report_command.INPUT_OPTIONS}
-    path, rocket = load_input(str(path), **inputs)
+    path, rocket = load_input(str(path), **inputs, motor_specs=options.motors)
     given = {"mach": options.mach, "min_margin": options.min_margin, "max_margin": options.max_margin,
              **options.typed}
-    line = report_command.command_line(path, report, {**mesh, **given, "paper": options.paper})
-    result, context = report_command.judged(path, rocket, inputs, (), given, line, others)
+    line = report_command.command_line(path, report, {**mesh, **given, "paper": options.paper,
+                                                      "motor_specs": options.motors})
+    result, context = report_command.judged(path, rocket, inputs, options.motors, given, line, others)
     report_mod.write(result, report, paper=options.paper, context=context)
 
