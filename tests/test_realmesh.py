@@ -640,7 +640,7 @@ def test_a_fin_cut_with_no_root_edge_is_left_out_and_said(tmp_path, monkeypatch)
     as the clip alone cut it, it is left out.)"""
     import importlib
 
-    from windtunnel.inputs.mesh import fins as mesh_fins, read
+    from windtunnel.inputs.mesh import corners as mesh_corners, fins as mesh_fins, read
     mesh_load = importlib.import_module("windtunnel.inputs.mesh.load")   # the module, not the function it exports
     monkeypatch.setattr(mesh_load, "_centred_if_far", lambda tris, lo, hi: (tris, lo, hi))
     tris = read.read(REAL / "rt_demo.stl")[0]
@@ -650,6 +650,9 @@ def test_a_fin_cut_with_no_root_edge_is_left_out_and_said(tmp_path, monkeypatch)
     assert not any("has no root edge along the body" in w for w in tilted.warnings), tilted.warnings
     close(tilted.fins[0].root_chord, load("rt_demo.stl").fins[0].root_chord, 5e-3)   # float32 250 m out: 1/64 mm
     monkeypatch.setattr(mesh_fins, "_tilted_root", lambda x, y, clipped, delta: clipped)
+    # (and its body read at the median ray, as then: read at its polygon's corners, corners.py, 0.03 % wider, the
+    # clip no longer cuts that corner off its root)
+    monkeypatch.setattr(mesh_corners, "corner_radius", lambda envelope, median: median)
     rocket = windtunnel.load(path, material="PLA")
     assert any("has no root edge along the body" in w for w in rocket.warnings), rocket.warnings
     (fins,) = rocket.fins

@@ -66,8 +66,10 @@ def pointed_end(radius: np.ndarray, at_plus: bool = False) -> bool:
 
 
 def body_radius(envelope: np.ndarray) -> np.ndarray:
-    """The median outer radius over roll: the body's own, unaffected by parts covering < ½ of the circumference."""
-    return np.median(envelope, axis=1)
+    """The median outer radius over roll: the body's own, unaffected by parts covering < ½ of the circumference;
+    a CAD export's polygon of a round body, the circle through its corners (corners.py)."""
+    from .corners import corner_radius
+    return corner_radius(envelope, np.median(envelope, axis=1))
 
 
 def turned(rec: Recognition, angle: float) -> Recognition:
