@@ -61,3 +61,30 @@ def test_the_json_rows_give_the_margin_their_regime_word_rests_on(run_cli, tmp_p
     at_exit = rows["rail_exit"]["margin_at_alpha_cal"]
     assert at_exit == pytest.approx(doc["margin_in_wind"]["value"], abs=2e-4) and at_exit < 0   # (its CG a sample on)
     assert rows["rail_exit"]["alpha_deg"] == pytest.approx(doc["flight"]["alpha_rail_exit_deg"], abs=1e-9)
+
+
+def test_max_q_of_a_motor_burnt_out_on_the_rail_is_at_its_burnout_on_the_rail(run_cli):
+    """analyze and fly took max q after the rail exit alone: off a 10 m rail the 1/4A3T (0.25 s burn) read max q at
+    the 0.69 s exit, 14.8 m/s, where it burnt out on the rail at 20 m/s. Both now cover the rail too."""
+    code, out, err = run_cli("analyze", ALPHA, "--motor", "1/4A3T", "--rail", "10 m", "--json")
+    assert code == 0, err
+    said = json.loads(out)
+    burn, exit_ = said["motor"]["burn_time"], said["rail_exit"]
+    for key in ("at_max_q", "at_max_mach"):
+        assert said[key]["time"] <= burn + 1e-9 < exit_["time"], key
+        assert said[key]["speed"] > exit_["speed"] + 4.0 and said[key]["speed"] > 19.5, key
+    code, out, err = run_cli("fly", ALPHA, "--motor", "1/4A3T", "--rail", "10 m", "--json")
+    assert code == 0, err
+    flight = json.loads(out)["flight"]
+    assert flight["at_max_q"]["time"] <= burn + 0.01 < flight["rail_exit"]["time"]
+    assert flight["at_max_q"]["speed"] == pytest.approx(flight["burnout"]["speed"], rel=0.01)
+
+
+def test_the_departure_of_a_motor_burnt_out_on_the_rail_is_not_passed_as_a_0_degree_turn(run_cli):
+    """Its slow departure (14.8 m/s off a 10 m rail) was judged "pass, 0°: it turns 0° into the wind by burnout",
+    a turn it could not make: it burns out on the rail. Now a warning says so, and how to leave faster."""
+    code, out, err = run_cli("analyze", ALPHA, "--motor", "1/4A3T", "--rail", "10 m", "--json")
+    assert code == 0, err
+    (check,) = [c for c in json.loads(out)["checks"] if c["name"] == "departure"]
+    assert check["status"] == "warn" and check["value_text"] == "on the rail" and check["value"] is None
+    assert "burns out on the rail, at 0.25 s" in check["message"] and "judges nothing" in check["message"]

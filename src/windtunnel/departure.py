@@ -152,6 +152,14 @@ def _judged(flight) -> bool:
         flight.landing is not None and flight.burnout is not None
 
 
+def _on_the_rail(motor, flight) -> str:
+    """Why a motor burnt out on the rail gives no turn by burnout to judge: the flight leaves coasting."""
+    return (f"its {motor.designation} burns out on the rail, at {flight.burnout.time:.2f} s and "
+            f"{flight.burnout.speed:.1f} m/s: it leaves the rail coasting and slowing, with no thrust to drive it into "
+            "the wind, so its turn by burnout (0°) judges nothing of its departure; a motor burning past the rail "
+            "exit, or a shorter rail, leaves faster.")
+
+
 def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float, burn_ratio: float,
                   fly_in, rolls: tuple = (None,)) -> tuple | None:
     """The ``departure`` check's (status, value, number, message) for a slow departure (``speed`` m/s off the rail,
@@ -168,6 +176,8 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
             return math.inf, (burning[0], BURNING_SAID[burning[0]])
         if flight.burnout is None:
             return None, None
+        if flight.rail_exit is not None and flight.burnout.time < flight.rail_exit.time:   # no powered turn to judge
+            return 0.0, ("on the rail", _on_the_rail(rocket.motor.motor, flight))
         return math.degrees(abs(flight.dynamics.weathercock)), None
 
     def judged(w: float):   # the worse roll's (turn, why, roll); the analysis's when another's cannot be judged
@@ -185,6 +195,8 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
            f"{wind_limit:.1f} m/s wind limit (as analyze --wind \"{wind_limit:.1f} m/s\" flies it)")
     if at_roll := roll_said(rocket, roll, rolls):
         off += f", {at_roll},"
+    if why is not None and why[0] == "on the rail":   # (its 0° "by burnout" judged nothing: said, not passed)
+        return "warn", why[0], None, f"{off}, {why[1]}"
     if turn <= PATH_WARN:
         return "pass", turn_text(turn), turn, f"{off} it turns {turn_text(turn)} into the wind by burnout."
     worst = PATH_FAIL if turn > PATH_FAIL else PATH_WARN

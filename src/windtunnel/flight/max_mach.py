@@ -25,7 +25,7 @@ from ..errors import NotCovered
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
-from .rail import Launch, exit_mach, launch_in, rail_key, rail_phase
+from .rail import Launch, exit_mach, launch_in, rail_key, rail_phase, rail_track
 from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, structure_sum, vehicle_of
 
 
@@ -167,7 +167,7 @@ def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: 
         return None
     kept = v.kept.get(powered_key(v, launch, h_max))
     if kept is not None:
-        return kept
+        return _with_rail(v, launch, kept)
     t, y = float(exit_state[0]), [float(c) for c in exit_state[1]]
     rhs = free_rhs(v, ux, uz, False)
     ts, ys = [t], [y]
@@ -184,10 +184,26 @@ def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: 
             t += h
             ts.append(t)
             ys.append(y)
-    t_arr, y_arr = np.array(ts), np.array(ys).T
+    return _with_rail(v, launch, _sampled(launch, np.array(ts), np.array(ys).T))
+
+
+def _sampled(launch: Launch, t_arr: np.ndarray, y_arr: np.ndarray):
+    """(t, states, Mach, ½ρV²) of the states ``y_arr`` [x, z, vx, vz] at ``t_arr`` in the launch's air."""
     rho, a, _ = launch.atmosphere.fast_array(np.maximum(y_arr[1], -500.0))
     speed = np.hypot(y_arr[2], y_arr[3])
     return t_arr, y_arr, speed / a, 0.5 * rho * speed**2
+
+
+def _with_rail(v: Vehicle, launch: Launch, run):
+    """``run`` (the powered flight from the rail exit) with the rail before it where the motor burns out on the rail:
+    its max speed and max q are at that burnout, not at the exit (a 1/4A3T's 0.25 s burn off a 10 m rail read max q
+    at the 0.69 s exit, 14.8 m/s, where it burnt out at 20 m/s)."""
+    t_exit = float(run[0][0])
+    if v.burn_time >= t_exit:
+        return run
+    ts, ys = rail_track(v, launch, v.burn_time)
+    rail = _sampled(launch, np.array(ts), np.array(ys).T)
+    return tuple(np.concatenate([a, b], axis=-1) for a, b in zip(rail, run))
 
 
 def too_fast(mach: float, climb: float | None = None, rocket: Rocket | None = None) -> str:

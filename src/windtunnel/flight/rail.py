@@ -242,6 +242,24 @@ def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RA
     return None
 
 
+def rail_track(v: Vehicle, launch: Launch, until: float) -> tuple[list[float], list[list[float]]]:
+    """(times, states [x, z, vx, vz]) on the rail from ignition to ``until`` s (before its exit), on
+    ``_rail_rk4``'s grid through the thrust curve's points: a motor burnt out on the rail is fastest there."""
+    _, _, ux, uz = rail_key(v, launch)
+    rhs = rail_rhs(v, ux, uz)
+    t, y = 0.0, [0.0, 0.0, 0.0, 0.0]
+    ts, ys = [t], [y]
+    for knot in [tk for tk in v.times if 0 < tk < until] + [until]:
+        n = max(1, math.ceil((knot - t) / RAIL_RK4_STEP))
+        h = (knot - t) / n
+        for _ in range(n):
+            y = [float(c) for c in rk4_step(rhs, t, y, h)]
+            t += h
+            ts.append(t)
+            ys.append(y)
+    return ts, ys
+
+
 def exit_mach(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> float | None:
     """The Mach at rail exit, as ``rail_exit_state`` takes it (for a sweep chunk to work Barrowman's CP there out
     ahead, barrowman.keep_cps); None: no motor, or it never leaves the rail (or diverges on it)."""

@@ -430,10 +430,11 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                         "transonic and supersonic build-up and the CP Barrowman's supersonic fin theory, less "
                         "certain than the subsonic methods (most of all between Mach 0.9 and 1.5)")
     at_mach = at_q = None
-    free = None   # off the rail, before ejection: the CP at its Mach
+    free = None   # the climb before ejection, the rail too: the CP at its Mach (a motor burnt out on the rail is
+    # fastest there: a 1/4A3T off a 10 m rail read max q at the 0.69 s exit, 14.8 m/s, for 20 m/s at its burnout)
     if not recovery_only:
         free = np.zeros(len(t), dtype=bool)
-        free[climb] = t[climb] >= t_exit
+        free[climb] = True
     if free is not None and free.any():
         airspeed = mach * samples.sound    # the rigid flight's through the wind; the point mass's own speed
         q = 0.5 * samples.rho * airspeed**2
