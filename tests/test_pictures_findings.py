@@ -4,6 +4,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import windtunnel
@@ -190,3 +191,19 @@ def test_the_mass_breakdowns_colours_have_a_key():
     assert said["motor lit at launch"] == matplotlib.colors.to_rgba(BAR_COLOURS["motor"])
     assert said["given mass (a motor carried unlit too)"] == matplotlib.colors.to_rgba(BAR_COLOURS["mass"])
     plt.close(fig)
+
+
+def test_a_vertical_flights_apogee_and_landing_marks_do_not_overlap_in_the_ground_track():
+    # in still air apogee and landing are both at the pad: ▲ over ▼ drew one hourglass in the pad's square; they
+    # now stand side by side, a marker's width apart, and the landing reads "at the pad", not "0 m towards 0°"
+    from windtunnel.flight.trajectory import Launch, fly
+    from windtunnel.present.flight_plots import flight_figure
+    fig = flight_figure(fly(windtunnel.load(EXAMPLES / "alpha.toml"), Launch(), method="rigid"))
+    fig.canvas.draw()
+    ax = next(ax for ax in fig.axes if ax.get_ylabel() == "north of the pad (m)")
+    marks = {line.get_label(): line for line in ax.lines}
+    at = {name: marks[name].get_transform().transform(np.column_stack(marks[name].get_data()))[0]
+          for name in ("apogee", "landing")}
+    apart = float(np.hypot(*(at["apogee"] - at["landing"]))) * 72.0 / fig.dpi   # points
+    assert apart >= marks["apogee"].get_markersize(), apart
+    assert "at the pad" in [t.get_text() for t in ax.texts]

@@ -251,22 +251,33 @@ def _under(phase) -> float:
 # The pad on a ground track: an open square wider than the other marks, beneath them, so that a landing (or apogee)
 # at the pad shows inside it (a filled square drawn over them hid a landing ▼ at the pad)
 PAD_MARK = {"marker": "s", "ms": 11, "mfc": "none", "mec": "k", "mew": 1.2, "ls": "none", "zorder": 2.5}
+OVERLAP = 0.02     # of the track's extent: apogee and landing nearer than this overlap on the plot
+MARK_APART = 4.0   # points: each moved so far aside (a marker is 6 points across)
 
 
 def _ground_track(ax, flight, phases) -> None:
     """Plan view: the flight's and the drift's track over the ground, pad, apogee and landing marked."""
+    from matplotlib.transforms import offset_copy
     for p in phases:
         ax.plot(p.x, p.y, color=PHASE_COLOURS.get(p.name, "k"), label=p.name, zorder=_under(p))
     ax.plot([0], [0], label="pad", **PAD_MARK)
-    ax.plot([flight.apogee.x], [flight.apogee.y], "k^", label="apogee", zorder=3)
-    ax.plot([flight.landing.x], [flight.landing.y], "kv", label="landing", zorder=3)
     land = flight.landing
+    xs = [0.0, flight.apogee.x, land.x] + [float(v) for p in phases for v in (min(p.x), max(p.x)) if len(p.x)]
+    ys = [0.0, flight.apogee.y, land.y] + [float(v) for p in phases for v in (min(p.y), max(p.y)) if len(p.y)]
+    # apogee and landing at one spot (a vertical flight's, both at the pad): set apart side by side, a few points
+    # each way, as one ▲ over one ▼ read as an hourglass
+    span = max(max(xs) - min(xs), max(ys) - min(ys))
+    together = math.hypot(flight.apogee.x - land.x, flight.apogee.y - land.y) <= OVERLAP * span or span == 0
+    for event, mark, name, side in ((flight.apogee, "k^", "apogee", -1), (land, "kv", "landing", 1)):
+        shifted = offset_copy(ax.transData, fig=ax.figure, x=side * MARK_APART, units="points") if together \
+            else ax.transData
+        ax.plot([event.x], [event.y], mark, label=name, zorder=3, transform=shifted)
     # the label towards the middle of the track, so that it never runs past the axes (a landing at the east end
     # of the track had "75 m towards 90°" cut by the frame)
-    xs = [0.0, flight.apogee.x, land.x] + [float(v) for p in phases for v in (min(p.x), max(p.x)) if len(p.x)]
     east = land.x > (min(xs) + max(xs)) / 2
-    ax.annotate(f"{land.distance:.0f} m towards {compass_text(land.bearing)}", (land.x, land.y), fontsize=8,
-                textcoords="offset points", xytext=(-4 if east else 4, 6), ha="right" if east else "left")
+    said = "at the pad" if round(land.distance) == 0 else f"{land.distance:.0f} m towards {compass_text(land.bearing)}"
+    ax.annotate(said, (land.x, land.y), fontsize=8, textcoords="offset points",
+                xytext=(-4 if east else 4 + (MARK_APART if together else 0), 6), ha="right" if east else "left")
     wind = flight.dynamics.wind if flight.dynamics else None
     if wind and wind.get("speed"):
         b = math.radians(wind["from_deg"])
