@@ -28,11 +28,12 @@ def _with_tail(design, x: list[float], r: list[float]) -> np.ndarray:
 
 
 @pytest.mark.parametrize("pedestal", [(0.013, 0.025), (0.020, 0.020)])
-def test_a_display_pedestal_under_the_tail_is_named_not_read_as_a_flare(tmp_path, pedestal):
+def test_a_display_pedestal_under_the_tail_is_named_not_read_as_a_flare(tmp_path, monkeypatch, pedestal):
     """EP-R1 on a ring-shaped display base (50 mm across, 13 mm tall, its bore open for the motor) read as a flare:
     diameter 45.7 mm, CP 347.5 mm for 320.5, and its NO-GO at 0.86 cal a GO at 1.06. Too thick for a brim's end
     plate (over 3 % of the length), it steps out across a face to wider than the whole body: a stand, incomplete
     and named. The Alpha here on a 13 × 50 mm and a 20 × 40 mm ring."""
+    monkeypatch.setattr(meshing, "_ring_radius", lambda r, n: r)   # the ring's corners on its circle, as CAD's
     design = windtunnel.load(EXAMPLES / "alpha.toml")
     tall, outer = pedestal
     ring = _with_tail(design, [0.0, 0.0, tall, tall], [0.0095, outer, outer, 0.0095])

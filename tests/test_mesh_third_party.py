@@ -25,10 +25,11 @@ def fins_cn_alpha(rocket, mach: float = 0.0) -> float:
     return sum(c.cn_alpha for c in barrowman.barrowman(rocket, mach=mach).components if c.kind == "fins")
 
 
-def test_swept_fins_on_a_coarsely_faceted_body_keep_their_mid_chord_sweep(tmp_path):
+def test_swept_fins_on_a_coarsely_faceted_body_keep_their_mid_chord_sweep(tmp_path, monkeypatch):
     """OpenSCAD's $fn = 25 body: the axis fitted to it is off by ~1e-5 rad, so a straight fin tip came out as
     two corners a micron apart in height, the tip was read as one corner and the mid-chord sweep from the
     wrong end of it (cos 0.94 for 0.82): the fins' CNα 5 % high, the CP aft, the margin too large."""
+    monkeypatch.setattr(meshing, "_ring_radius", lambda r, n: r)   # its corners on the circle, as OpenSCAD's
     design = windtunnel.load(EXAMPLES / "alpha.toml")
     swept = dataclasses.replace(design.fins[0], planform=((0.0, 0.0), (0.04, 0.04), (0.065, 0.04), (0.05, 0.0)))
     design = dataclasses.replace(design, fins=(swept,))

@@ -455,7 +455,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     t = frame.apply(tris32[cut], centre)
     st = mesh_sections.stations(t, grid)
     env, outer = mesh_sections.radial_envelope(st, COARSE_BINS, hits=True, surfaces=not read.watertight)
-    radius = mesh_recognise.body_radius(env)
+    # (the median ray: the coarse rays resolve no fine body's corners, and a ridge over part of the round could pass
+    # for them; this reading only finds the axis, the nose end and the units)
+    radius = mesh_recognise.body_radius(env, polygon=False)
     if radius.max() <= 0:
         raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
     if read.closed and not checked:

@@ -65,11 +65,14 @@ def pointed_end(radius: np.ndarray, at_plus: bool = False) -> bool:
     return bool(r[first] <= 0.5 * near.max())
 
 
-def body_radius(envelope: np.ndarray) -> np.ndarray:
+def body_radius(envelope: np.ndarray, polygon: bool = True) -> np.ndarray:
     """The median outer radius over roll: the body's own, unaffected by parts covering < ½ of the circumference;
-    a CAD export's polygon of a round body, the circle through its corners (corners.py)."""
+    a CAD export's polygon of a round body, the circle through its corners (corners.py) where ``polygon``."""
+    median = np.median(envelope, axis=1)
+    if not polygon:
+        return median
     from .corners import corner_radius
-    return corner_radius(envelope, np.median(envelope, axis=1))
+    return corner_radius(envelope, median)
 
 
 def turned(rec: Recognition, angle: float) -> Recognition:
