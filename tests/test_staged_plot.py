@@ -126,3 +126,30 @@ def test_a_stage_landing_at_the_pad_is_not_hidden_by_the_pad(example):
     assert landings and pad.get_markerfacecolor() == "none"
     assert all(pad.get_zorder() < line.get_zorder() and pad.get_markersize() > line.get_markersize()
                for line in landings)
+
+
+@pytest.mark.parametrize("design", [EXAMPLE, ROOT / "tests" / "data" / "three_stage.toml", TWO_STAGE_ORK])
+def test_no_event_label_is_crossed_by_a_curve(design):
+    """The booster's "apogee, tumbles 4.6 s" stood at the bottom of the altitude axis across its own rising curve
+    (and the top labels across the sustainer's): a label now stands where no curve runs, measured in display
+    coordinates (each curve's segments, densely sampled, against the label's box)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from windtunnel.inputs.staged import stack
+    staged = fly_staged(*stack(design), Launch(), drag_mod.build)
+    fig = staged_figure(staged)
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    labels = 0
+    for ax in fig.axes:
+        curves = [ln for ln in ax.get_lines() if (ln.get_gid() or "").startswith("stage ")]
+        for text in (t for t in ax.texts if (t.get_gid() or "").startswith("event ")):
+            box, labels = text.get_window_extent(renderer), labels + 1
+            for ln in curves:
+                xy = ln.get_transform().transform(ln.get_xydata())
+                s = np.linspace(0.0, 1.0, 50)[:, None, None]
+                dense = (xy[:-1] + s * (xy[1:] - xy[:-1])).reshape(-1, 2)
+                inside = ((dense[:, 0] > box.x0) & (dense[:, 0] < box.x1) & (dense[:, 1] > box.y0)
+                          & (dense[:, 1] < box.y1))
+                assert not inside.any(), (design.name, text.get_text(), ln.get_gid())
+    assert labels >= 3

@@ -26,7 +26,6 @@ from .literal import literal_text
 STACK_COLOURS = ("#444444", "#8c564b", "#e377c2", "#bcbd22")
 STACK_COLOUR = STACK_COLOURS[0]
 STAGE_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd")   # the last upper stage first, then each spent one
-ON_CURVES = 0.12       # of a label's length: more of it over the curves beside its line, and it is named above
 ALSO_WIDTH = 80        # characters of the "also:" line above the altitude panel (its width at 8 pt)
 SAME_TIME = 0.05       # s: events closer than this share one line and one label
 STYLE = {"powered": {"lw": 2.4}, "rail": {"lw": 2.4}, "coast": {"lw": 1.4}, "descent": {"lw": 1.4, "ls": "--"}}
@@ -132,70 +131,80 @@ def _priority(mark) -> int:
 
 
 def _label_events(fig, axes: list, marks, drawn, top: float) -> None:
-    """Name each event beside its line, in its stage's colour, at the top or the bottom of the altitude axis,
-    whichever is away from the highest curve at its time, the most telling first (``_priority``); where both
-    are taken by a label beside it, the event is named in a line above the axis instead."""
-    fig.canvas.draw()   # the axes' sizes, to tell how much of the height a label's text takes
-    crowded, taken = [], {}
+    """Name each event beside its line, in its stage's colour, the most telling first (``_priority``): at the top
+    or the bottom of the altitude axis, whichever is away from the highest curve at its time, else further along
+    its line, left or right of it, wherever its text's box (in display coordinates) crosses no curve, no marker
+    and no label named before it; where there is no such place, it is named in a line above the axis instead."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)   # the axes' final sizes: the boxes are measured where they are drawn
+    import textwrap
+    crowded = _place_labels(axes, marks, drawn, top, renderer)
+    while crowded:   # wrapped at the events, to stay over the altitude panel
+        said = textwrap.wrap("; ".join(w.replace(" ", "\u00a0") for w in crowded), ALSO_WIDTH - 6)
+        axes[0].set_title("also: " + "\n".join(line.replace("\u00a0", " ") for line in said), fontsize=8,
+                          loc="left")
+        for ax in axes:   # the line above shrinks the axes: the rest placed again in the layout it leaves
+            for t in [t for t in ax.texts if (t.get_gid() or "").startswith("event ")]:
+                t.remove()
+        fig.draw(renderer)
+        more = _place_labels(axes, [m for m in marks if f"{m[0]} {m[2]:.1f} s" not in crowded], drawn, top, renderer)
+        if not more:
+            break
+        crowded += more
+
+
+def _place_labels(axes: list, marks, drawn, top: float, renderer) -> list[str]:
+    """Place ``_label_events``'s labels; those with no free place are left out and returned, as they read."""
+    crowded, taken = [], []
     for label, colour, when, altitude in sorted(marks, key=_priority):
         ax = next((a for a in axes if a.get_xlim()[0] <= when <= a.get_xlim()[1]), None)
         if ax is None:
             continue
         lo, hi = ax.get_xlim()
-        text = f"{label} {when:.1f} s"
-        length = min(0.95, len(text) * 0.55 * 8 / max(ax.bbox.height * 72 / fig.dpi, 1.0))  # of the height
         curve = max([altitude] + [float(np.interp(when, p[1], p[4], left=0.0, right=0.0))
                                   for c in drawn for p in c["pieces"]]) / top
-        room = LABEL_ROOM * (hi - lo)
-        right = when - lo < room           # too near the axis's left end: the label goes right of its line
-        span = (when, when + room) if right else (when - room, when)
-        clear = lambda other: span[1] <= other[0] or other[1] <= span[0]   # noqa: E731 (the labels' widths)
-        swept = _swept(drawn, span, ax.get_ylim())
-        for top_side in ((True, False) if curve < 0.5 else (False, True)):
-            near = [ln for other, ln in taken.get((id(ax), not top_side), []) if not clear(other)]
-            down = (0.98 - length, 0.98) if top_side else (0.02, 0.02 + length)   # of the axis's height
-            if all(clear(other) for other, _ in taken.get((id(ax), top_side), [])) and \
-                    all(length + ln < 0.97 for ln in near) and _covered(swept, down) <= ON_CURVES:
+        ends = [(0.98, "top"), (0.02, "bottom")] if curve < 0.5 else [(0.02, "bottom"), (0.98, "top")]
+        heights = ends + [(y, "center") for y in np.linspace(0.9, 0.1, 33)]
+        sides = ("left", "right") if when - lo >= LABEL_ROOM * (hi - lo) else ("right",)
+        note = None
+        for (y, va), ha in ((h, s) for h in heights for s in sides):
+            note = ax.annotate(f"{label} {when:.1f} s", (when, y), xycoords=("data", "axes fraction"),
+                               rotation=90, va=va, ha="right" if ha == "left" else "left", fontsize=8,
+                               color=colour, gid=f"event {label}")
+            box = note.get_window_extent(renderer).padded(1.5)
+            if _inside(box, ax.get_window_extent(renderer)) and not any(box.overlaps(b) for b in taken) \
+                    and not _crosses(ax, box):
+                taken.append(box)
                 break
-        else:
+            note.remove()
+            note = None
+        if note is None:
             crowded.append(f"{label} {when:.1f} s")
-            continue
-        taken.setdefault((id(ax), top_side), []).append((span, length))
-        ax.annotate(text, (when, 0.98 if top_side else 0.02), xycoords=("data", "axes fraction"), rotation=90,
-                    va="top" if top_side else "bottom", ha="left" if right else "right", fontsize=8,
-                    color=colour, gid=f"event {label}")
-    if crowded:   # wrapped at the events, to stay over the altitude panel
-        import textwrap
-        said = textwrap.wrap("; ".join(w.replace(" ", "\u00a0") for w in crowded), ALSO_WIDTH - 6)
-        axes[0].set_title("also: " + "\n".join(line.replace("\u00a0", " ") for line in said), fontsize=8,
-                          loc="left")
+        else:
+            note.set_in_layout(False)
+    return crowded
 
 
-def _swept(drawn, span: tuple[float, float], ylim: tuple[float, float]) -> list[tuple[float, float]]:
-    """(lowest, highest) altitude, as a fraction of the axis's height (``ylim``), each curve piece sweeps through
-    within ``span`` (s)."""
-    grid = np.linspace(*span, 17)
-    lo, hi = ylim
-    out = []
-    for c in drawn:
-        for p in c["pieces"]:
-            z = (np.interp(grid, p[1], p[4], left=np.nan, right=np.nan) - lo) / (hi - lo)
-            if np.isfinite(z).any():
-                out.append((float(np.nanmin(z)), float(np.nanmax(z))))
-    return out
+def _inside(box, panel) -> bool:
+    """Whether ``box`` lies within ``panel`` (display coordinates)."""
+    return panel.x0 <= box.x0 and box.x1 <= panel.x1 and panel.y0 <= box.y0 and box.y1 <= panel.y1
 
 
-def _covered(swept, down: tuple[float, float]) -> float:
-    """How much of a label's extent ``down`` (fractions of the axis's height) the ``swept`` curves cross, of its
-    length."""
-    lo, hi = down
-    cuts = sorted((max(a, lo), min(b, hi)) for a, b in swept if b > lo and a < hi)
-    covered, reach = 0.0, lo
-    for a, b in cuts:   # (their union: curves crossing the same heights count once)
-        if b > reach:
-            covered += b - max(a, reach)
-            reach = b
-    return covered / (hi - lo)
+def _crosses(ax, box) -> bool:
+    """Whether any of ``ax``'s curves (and apogee markers) runs through ``box``, in display coordinates (the events'
+    own dotted lines are not counted: a label stands beside them)."""
+    for line in ax.get_lines():
+        gid = line.get_gid() or ""
+        if gid.startswith("stage "):
+            if line.get_transform().transform_path(line.get_path()).intersects_bbox(box, filled=False):
+                return True
+        elif gid.startswith("apogee "):   # a marker: its point, grown by its size (points → pixels)
+            x, y = line.get_transform().transform(line.get_xydata())[0]
+            r = 0.5 * line.get_markersize() * ax.figure.dpi / 72
+            if box.x0 - r <= x <= box.x1 + r and box.y0 - r <= y <= box.y1 + r:
+                return True
+    return False
 
 
 @literal_text
@@ -245,7 +254,6 @@ def staged_figure(staged, title: str = ""):
     top = max(max(float(p[4].max()) for c in drawn for p in c["pieces"]), 1e-9)
     for axes in (ax_h, ax_v):
         _mark_events(axes, [(label, when) for label, _, when, _ in marks], label=False)
-    _label_events(fig, ax_h, marks, drawn, top)
     ax_h[0].set_ylabel("altitude above the pad (m)")
     ax_v[0].set_ylabel("speed over the ground (m/s)")
     handles = [Line2D([], [], color=c["colour"], lw=2, label=c["label"]) for c in drawn]
@@ -267,4 +275,5 @@ def staged_figure(staged, title: str = ""):
     ax_g.grid(alpha=0.3)
     ax_g.set_title("ground track (▼ landing)", fontsize=9)
     fig.suptitle(title or "staged flight")
+    _label_events(fig, ax_h, marks, drawn, top)     # last: the boxes are measured in the figure's final layout
     return fig
