@@ -3,7 +3,8 @@
 examples/alpha.toml -o sheet.pdf`, side by side), and docs/flight-wind.png (the README's `fly --wind "5 m/s"
 --wind-from 270 --turbulence 10% --plot flight.png`, written there), and docs/sweep_map.png and
 docs/dispersion.png (the README's Studies commands with a `--plot`, written there: the README's own write to the
-working directory, which a user's checkout does not track). Run from the checkout: python docs/figures.py"""
+working directory, which a user's checkout does not track), and docs/pivot-plot.png (the README's `pivot ... --plot
+pivot.png`, written there). Run from the checkout: python docs/figures.py"""
 import shlex
 import subprocess
 import sys
@@ -67,6 +68,17 @@ def study_commands(out: Path) -> list[list[str]]:
     return commands
 
 
+def pivot_command() -> list[str]:
+    """The README's pivot command with a ``--plot`` (its pivot test section's), as arguments to ``windtunnel``: the
+    picture written to docs/pivot-plot.png, where the README shows it."""
+    text = (DOCS.parent / "README.md").read_text(encoding="utf-8")
+    block = text.split("## The wind-tunnel pivot test", 1)[1].split("```sh", 1)[1].split("```", 1)[0]
+    args = next(shlex.split(line)[1:] for line in block.splitlines()
+                if line.startswith("windtunnel pivot ") and "--plot" in line)
+    args[args.index("--plot") + 1] = str(DOCS / "pivot-plot.png")
+    return args
+
+
 def studies(out: Path) -> None:
     for args in study_commands(out):
         windtunnel(*args)
@@ -78,3 +90,4 @@ if __name__ == "__main__":
         worksheet_pages(Path(tmp))
         studies(Path(tmp))
     flight_wind()
+    windtunnel(*pivot_command())

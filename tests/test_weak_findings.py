@@ -137,3 +137,29 @@ def test_pivot_takes_a_motor_as_analyze_does(run_cli):
     assert json.loads(out)["launch"]["cg"] > pivoted["cg"] + 0.005   # (the C6-5's 6 mm aft)
     code, _, err = run_cli("pivot", alpha, *quick, "--motor", "Z9-9")
     assert code == 2 and "--motor: no motor 'Z9-9'" in err and "Traceback" not in err
+
+
+def test_docs_figures_remakes_the_pivot_picture_by_the_readmes_command(tmp_path, run_cli):
+    """docs/pivot-plot.png was an older 980 x 568 render that docs/figures.py did not remake (the README's `pivot
+    examples/alpha.toml --plot pivot.png` writes 1680 x 974): figures.py now runs that command, written where the
+    README shows it, and the tracked picture is the size the command writes."""
+    import sys
+
+    from PIL import Image
+    sys.path.insert(0, str(ROOT / "docs"))
+    try:
+        import figures
+    finally:
+        sys.path.remove(str(ROOT / "docs"))
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    args = figures.pivot_command()
+    shown = ROOT / "docs" / "pivot-plot.png"
+    assert Path(args[args.index("--plot") + 1]) == shown and "](docs/pivot-plot.png)" in readme
+    said = args[:]
+    said[said.index("--plot") + 1] = "pivot.png"
+    assert "windtunnel " + " ".join(said) + "\n" in readme     # the README's own command, but for the folder
+    fresh = tmp_path / "pivot.png"
+    code, _, err = run_cli(*args[:args.index("--plot") + 1], fresh)
+    assert code == 0, err
+    with Image.open(fresh) as new, Image.open(shown) as tracked:
+        assert tracked.size == new.size, (tracked.size, new.size)
