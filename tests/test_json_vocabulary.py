@@ -2,8 +2,8 @@
 
 Each command runs once, in-process, on small inputs; the checks then walk every key of every document:
 ``schema_version`` leads each one; no key has a space or an upper-case letter; a key naming an angle ends in
-``_deg``; every key is documented in docs/json.md; the same quantity has the same name, and the same value,
-wherever two commands give it (a study row's flat name is the nested path joined by "_").
+``_deg``; every key is documented in docs/json.md, its row naming the command; the same quantity has the same
+name, and the same value, wherever two commands give it (a study row's flat name is the nested path joined by "_").
 """
 from __future__ import annotations
 
@@ -19,6 +19,7 @@ from conftest import EXAMPLES, ROOT
 ORK_SIMPLE = str(ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork")
 ORK_STAGED = str(ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork")
 ALPHA = str(EXAMPLES / "alpha.toml")
+TWO_STAGE = str(EXAMPLES / "two_stage.toml")
 WIND = "5 m/s"
 
 # Words that name an angle (or a direction), as whole words of a key ("triangles" is not "angle").
@@ -58,9 +59,10 @@ def docs(tmp_path_factory) -> dict[str, dict]:
         "analyze staged": _run("analyze", ORK_STAGED, "--json", "--mach-sweep"),
         "pivot": _run("pivot", ALPHA, "--json"),
         "fly": _run("fly", ALPHA, "--json", "--wind", WIND),
+        "fly --turbulence": _run("fly", ALPHA, "--json", "--wind", WIND, "--turbulence", "30%"),   # its gust
         "fly staged": _run("fly", ORK_STAGED, "--json"),
-        "analyze staged design": _run("analyze", EXAMPLES / "two_stage.toml", "--json"),
-        "fly staged design": _run("fly", EXAMPLES / "two_stage.toml", "--json"),
+        "analyze staged design": _run("analyze", TWO_STAGE, "--json"),
+        "fly staged design": _run("fly", TWO_STAGE, "--json"),
         "fly --all-configs": _run("fly", ORK_SIMPLE, "--json", "--all-configs"),
         "motors": _run("motors", "C6", "--json"),
         "sweep": _run("sweep", ALPHA, "--vary", "fins[0].span=30 mm:40 mm:2", "--fly", "--json", "--workers", "1"),
@@ -68,6 +70,12 @@ def docs(tmp_path_factory) -> dict[str, dict]:
         "batch --report-dir": _run("batch", ALPHA, "--json", "--workers", "1", "--report-dir",
                                    tmp_path_factory.mktemp("reports")),   # adds each row's `report`
         "dispersion": _run("dispersion", ALPHA, "-n", "4", "--wind", WIND, "--json", "--workers", "1"),
+        "pivot staged design": _run("pivot", TWO_STAGE, "--json"),
+        "sweep staged design": _run("sweep", TWO_STAGE, "--vary", "stage[0].fins[0].span=30 mm:40 mm:2", "--fly",
+                                    "--json", "--workers", "1"),
+        "batch staged design": _run("batch", TWO_STAGE, "--json", "--workers", "1"),
+        "dispersion staged design": _run("dispersion", TWO_STAGE, "-n", "4", "--wind", WIND, "--json",
+                                         "--workers", "1"),
     }
 
 
@@ -117,8 +125,20 @@ def documented() -> set[str]:
         elif cells[1] == "key":
             in_keys = True
         elif in_keys:
-            names.update(re.findall(r"`([^`]+)`", cells[1]))
+            names.update(_names(cells[1]))
     return names
+
+
+def _names(cell: str) -> list[str]:
+    """The key names in a table's first cell, "…_north" after `spent_stage_K_landing_east` read as
+    `spent_stage_K_landing_north`."""
+    names = re.findall(r"`([^`]+)`", cell)
+    return [names[0].rsplit("_", 1)[0] + n[1:] if n.startswith("…") and names else n for n in names]
+
+
+def named(key: str) -> str:
+    """A key as docs/json.md names it: a stage's number as K (`spent_stage_2_landing_east`, `spent_stage_K_…`)."""
+    return re.sub(r"(?<=_)\d+(?=_|$)", "K", key)
 
 
 def keys(doc: dict):
@@ -163,7 +183,7 @@ def test_every_key_is_documented(docs, api):
     missing = {}
     for name, doc in {**docs, **api}.items():
         for path, key, _ in keys(doc):
-            if key not in known:
+            if key not in known and named(key) not in known:
                 missing.setdefault(key, f"{name}: {path}")
     assert not missing, missing
 
@@ -256,3 +276,38 @@ def test_temperatures_and_degrees_are_the_units_they_say(docs):
     crosswind = 5.0 * 0.1 ** (1 / 7)
     assert docs["fly"]["flight"]["alpha_rail_exit_deg"] == pytest.approx(math.degrees(math.atan(crosswind / speed)),
                                                                          rel=0.05)
+
+
+COMMANDS = ("analyze", "pivot", "fly", "motors", "sweep", "batch", "dispersion", "worksheet", "demo")
+
+
+def documented_commands() -> dict[str, set[str]]:
+    """Each key docs/json.md documents, with the commands its rows' "commands" cells name (over every row that
+    documents it; "all" for every command)."""
+    text = (ROOT / "docs" / "json.md").read_text(encoding="utf-8")
+    out, column = {}, None
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.split("|")]
+        if not line.lstrip().startswith("|") or len(cells) < 3:
+            column = None
+        elif cells[1] == "key":
+            column = cells.index("commands") if "commands" in cells else None
+        elif column is not None and not cells[1].startswith("---"):
+            said = set(re.findall(r"[a-z]+", cells[column])) & {*COMMANDS, "all"}
+            for name in _names(cells[1]):
+                out.setdefault(name, set()).update(said)
+    return out
+
+
+def test_every_key_names_every_command_that_gives_it(docs):
+    """docs/json.md's "commands" column left out commands that give a key too (analyze's `rail_exit_speed` and
+    `seed`, fly's `status`): each key of each command's document names that command (or "all")."""
+    said = documented_commands()
+    missing = {}
+    for name, doc in docs.items():
+        command = name.split()[0]
+        for path, key, _ in keys(doc):
+            commands = said.get(key, said.get(named(key)))
+            if commands is not None and not commands & {command, "all"}:
+                missing.setdefault(key, set()).add(f"{command}: {path}")
+    assert not missing, missing
