@@ -50,6 +50,18 @@ def _runs(path):
                    math.radians(float(cond.findtext("launchrodangle") or 0)), data)
 
 
+def _stored_rows(path):
+    """(run name, its configuration's Rocket, its stored rows as {column: value}) of each run with stored rows."""
+    numbers = {c["id"]: c["number"] for c in configurations(path)}
+    for sim in container.parse(path).find("simulations"):
+        branch = sim.find("flightdata/databranch")
+        if branch is None:
+            continue
+        types = branch.get("types").split(",")
+        rows = [dict(zip(types, (float(v) for v in p.text.split(",")))) for p in branch.findall("datapoint")]
+        yield sim.findtext("name"), load(path, config=str(numbers[sim.findtext("conditions/configid")])), rows
+
+
 @pytest.mark.parametrize("stem", CURRENT)
 def test_every_stored_summary_number_of_every_run(stem):
     runs = list(_runs(DATA / f"{stem}.ork"))
@@ -74,29 +86,21 @@ def test_lift_off_cg_and_mass_are_openrockets_stored_ones(stem):
     on these rockets), the width of a motor's CG taken 3.5 mm from its middle. Left out: a motor the file puts
     into its engine block, which windtunnel flies stopped against the block (its warning says so; the pods file's
     C12 and D16, +2.7 and +3.3 mm)."""
-    path = DATA / f"{stem}.ork"
-    numbers = {c["id"]: c["number"] for c in configurations(path)}
     checked = 0
-    for sim in container.parse(path).find("simulations"):
-        branch = sim.find("flightdata/databranch")
-        if branch is None:
-            continue
-        rocket = load(path, config=str(numbers[sim.findtext("conditions/configid")]))
+    for name, rocket, rows in _stored_rows(DATA / f"{stem}.ork"):
         if any("where it stops against the block" in w for w in rocket.warnings):
             continue
-        types = branch.get("types").split(",")
-        rows = [dict(zip(types, (float(v) for v in p.text.split(",")))) for p in branch.findall("datapoint")]
         assert rows[0]["Time"] == 0.0
         launch = analyze(rocket).launch
-        assert launch.cg == pytest.approx(rows[0]["CG location"], abs=1e-3), sim.findtext("name")
-        assert launch.mass == pytest.approx(rows[0]["Mass"], abs=1e-3), sim.findtext("name")
+        assert launch.cg == pytest.approx(rows[0]["CG location"], abs=1e-3), name
+        assert launch.mass == pytest.approx(rows[0]["Mass"], abs=1e-3), name
         checked += 1
         # and along the burn, as the propellant goes (mass.at_time: the margins at rail exit, max q and burnout); not
         # the two-stage's, whose H148R run burns both motors' propellant (test_ork_compare_flight.py)
         for row in [r for r in rows if r["Time"] <= rocket.motor.motor.burn_time + 0.5 and stem in CURRENT]:
             state = mass.at_time(rocket, row["Time"])
-            assert state.cg == pytest.approx(row["CG location"], abs=1e-3), (sim.findtext("name"), row["Time"])
-            assert state.mass == pytest.approx(row["Mass"], abs=1e-3), (sim.findtext("name"), row["Time"])
+            assert state.cg == pytest.approx(row["CG location"], abs=1e-3), (name, row["Time"])
+            assert state.mass == pytest.approx(row["Mass"], abs=1e-3), (name, row["Time"])
             checked += 1
     assert checked >= (50 if stem in CURRENT else 2)
 
@@ -109,23 +113,15 @@ def test_barrowman_cp_is_openrockets_stored_cp_where_it_flies_at_no_angle(stem):
     OpenRocket's "CP location" is its Barrowman CP at that Mach, no body lift): ours at that Mach within 2 mm
     (0.08 cal on a 25 mm body; measured −0.47 … +1.64 mm on 560 rows). test_ork_reference.py checks this
     on the two-stage's sustainer alone (0.5 % of its length, 5 mm); the others only at 5–9° with a body-lift term."""
-    path = DATA / f"{stem}.ork"
-    numbers = {c["id"]: c["number"] for c in configurations(path)}
     checked = 0
-    for sim in container.parse(path).find("simulations"):
-        branch = sim.find("flightdata/databranch")
-        if branch is None:
-            continue
-        rocket = load(path, config=str(numbers[sim.findtext("conditions/configid")]))
-        types = branch.get("types").split(",")
-        for point in branch.findall("datapoint"):
-            row = dict(zip(types, (float(v) for v in point.text.split(","))))
+    for name, rocket, rows in _stored_rows(DATA / f"{stem}.ork"):
+        for row in rows:
             if row["Time"] > rocket.motor.motor.burn_time + 0.5:
                 break
             if row["Angle of attack"] < math.radians(0.5) and row["Mach number"] > 0.05:
                 checked += 1
                 ours = barrowman(rocket, row["Mach number"]).cp
-                assert ours == pytest.approx(row["CP location"], abs=2e-3), (sim.findtext("name"), row["Time"])
+                assert ours == pytest.approx(row["CP location"], abs=2e-3), (name, row["Time"])
     assert checked > 50
 
 
@@ -134,23 +130,16 @@ def test_coast_drag_coefficient_is_openrockets_stored_one(stem):
     """Each stored row of the climb after burnout (thrust 0), at Mach above 0.1 and α under 2° (OpenRocket's
     "Drag coefficient" is its C_D at zero α, the α factor applied after, test_ork_parity.py): our build-up at
     that row's Mach and Reynolds number within 1 %."""
-    path = DATA / f"{stem}.ork"
-    numbers = {c["id"]: c["number"] for c in configurations(path)}
     checked = 0
-    for sim in container.parse(path).find("simulations"):
-        branch = sim.find("flightdata/databranch")
-        if branch is None:
-            continue
-        model = drag.build(load(path, config=str(numbers[sim.findtext("conditions/configid")])))
-        types = branch.get("types").split(",")
-        for point in branch.findall("datapoint"):
-            row = dict(zip(types, (float(v) for v in point.text.split(","))))
+    for name, rocket, rows in _stored_rows(DATA / f"{stem}.ork"):
+        model = drag.build(rocket)
+        for row in rows:
             if not (row["Mach number"] > 0.1 and row["Vertical velocity"] > 0 and row["Thrust"] == 0
                     and row["Angle of attack"] < math.radians(2)):
                 continue
             checked += 1
             ours = model.cd(row["Mach number"], row["Reynolds number"])
-            assert ours == pytest.approx(row["Drag coefficient"], rel=0.01), (sim.findtext("name"), row)
+            assert ours == pytest.approx(row["Drag coefficient"], rel=0.01), (name, row)
     assert checked > 50
 
 
