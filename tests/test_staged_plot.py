@@ -153,3 +153,17 @@ def test_no_event_label_is_crossed_by_a_curve(design):
                           & (dense[:, 1] < box.y1))
                 assert not inside.any(), (design.name, text.get_text(), ln.get_gid())
     assert labels >= 3
+
+
+def test_an_event_named_above_the_panel_names_its_stage():
+    """With no free place beside its line, an event is named in the black "also:" line above the altitude panel,
+    where its stage's colour is lost: the booster's "apogee, tumbles 4.6 s" read as whose? A stage's own event
+    there now names the stage; the stack's (rail exit, burnout, separation, ignition) stays as it was."""
+    from windtunnel.inputs.staged import stack
+    staged = fly_staged(*stack(ROOT / "tests" / "data" / "three_stage.toml"), Launch(), drag_mod.build)
+    also = staged_figure(staged).axes[0].get_title(loc="left").replace("\n", " ")
+    said = [part.strip() for part in also.removeprefix("also:").split(";")]
+    stages = {"booster", "middle", "sustainer"}
+    own = [s for s in said if any(w in s for w in ("apogee", "tumbles", "ejection", "landing", "main"))]
+    assert own and all(s.split()[0] in stages for s in own), also
+    assert all(s.split()[0] not in stages for s in said if s.startswith(("rail exit", "burnout, separation"))), also

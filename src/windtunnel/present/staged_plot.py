@@ -139,23 +139,26 @@ def _label_events(fig, axes: list, marks, drawn, top: float) -> None:
     renderer = FigureCanvasAgg(fig).get_renderer()
     fig.draw(renderer)   # the axes' final sizes: the boxes are measured where they are drawn
     import textwrap
+    # in the line above, in black, a stage's own event is named with it ("apogee, tumbles 4.6 s" read as whose?)
+    owners = {c["colour"]: c["stage"] for c in drawn if c["flight"] is not None}
     crowded = _place_labels(axes, marks, drawn, top, renderer)
     while crowded:   # wrapped at the events, to stay over the altitude panel
-        said = textwrap.wrap("; ".join(w.replace(" ", "\u00a0") for w in crowded), ALSO_WIDTH - 6)
+        said = textwrap.wrap("; ".join(" ".join(filter(None, (owners.get(colour), f"{label} {when:.1f} s")))
+                                       .replace(" ", "\u00a0") for label, colour, when, _ in crowded), ALSO_WIDTH - 6)
         axes[0].set_title("also: " + "\n".join(line.replace("\u00a0", " ") for line in said), fontsize=8,
                           loc="left")
         for ax in axes:   # the line above shrinks the axes: the rest placed again in the layout it leaves
             for t in [t for t in ax.texts if (t.get_gid() or "").startswith("event ")]:
                 t.remove()
         fig.draw(renderer)
-        more = _place_labels(axes, [m for m in marks if f"{m[0]} {m[2]:.1f} s" not in crowded], drawn, top, renderer)
+        more = _place_labels(axes, [m for m in marks if m not in crowded], drawn, top, renderer)
         if not more:
             break
         crowded += more
 
 
-def _place_labels(axes: list, marks, drawn, top: float, renderer) -> list[str]:
-    """Place ``_label_events``'s labels; those with no free place are left out and returned, as they read."""
+def _place_labels(axes: list, marks, drawn, top: float, renderer) -> list:
+    """Place ``_label_events``'s labels; the marks of those with no free place are left out and returned."""
     crowded, taken = [], []
     for label, colour, when, altitude in sorted(marks, key=_priority):
         ax = next((a for a in axes if a.get_xlim()[0] <= when <= a.get_xlim()[1]), None)
@@ -180,7 +183,7 @@ def _place_labels(axes: list, marks, drawn, top: float, renderer) -> list[str]:
             note.remove()
             note = None
         if note is None:
-            crowded.append(f"{label} {when:.1f} s")
+            crowded.append((label, colour, when, altitude))
         else:
             note.set_in_layout(False)
     return crowded
