@@ -25,7 +25,8 @@ def constant_motor(thrust=THRUST, burn=BURN, propellant=PROPELLANT, total=MOTOR_
                  thrust=(0.0, thrust, thrust, 0.0))
 
 
-def make_rocket(motor=None, parachute=0.4, delay=None):
+def make_rocket(motor=None, parachute=0.4, delay=None, **parts):
+    """The test rocket (``parts``: more of the design's tables, e.g. ``lug=[...]``) on ``motor``."""
     r = from_dict({
         "units": {"length": "mm", "mass": "g"},
         "component": [{"kind": "nose", "shape": "ogive", "length": 80, "diameter": 30, "material": "PLA",
@@ -34,6 +35,7 @@ def make_rocket(motor=None, parachute=0.4, delay=None):
         "fins": [{"kind": "trapezoidal", "count": 3, "root_chord": 60, "tip_chord": 30, "span": 45, "sweep": 25,
                   "thickness": 2.5, "material": "balsa"}],
         "mass": [{"name": "parachute", "mass": 10, "position": 150}],
+        **parts,
     })
     return dataclasses.replace(r, motor=MotorMount(motor or constant_motor(), x_aft=r.length, delay=delay),
                                recovery=Recovery(kind="parachute", diameter=parachute, cd=1.3) if parachute else None)

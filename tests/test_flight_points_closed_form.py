@@ -13,21 +13,17 @@ Nothing here is taken from the code's own constants but g (9.80665 m/s², the st
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import pytest
 from scipy.optimize import brentq
 
 from windtunnel import analyze
-from windtunnel.flight import drag as drag_mod
 from windtunnel.flight.max_mach import add_max_mach
 from windtunnel.flight.trajectory import Launch, fly, rail_exit, structure_mass
-from windtunnel.inputs.design import from_dict
-from windtunnel.model import MotorMount, Recovery
 
 from conftest import EXAMPLES
-from test_flight import BURN, MOTOR_MASS, PROPELLANT, THRUST, constant_motor
+from test_flight import BURN, MOTOR_MASS, PROPELLANT, THRUST, make_rocket, no_drag
 
 G = 9.80665            # m/s², standard gravity
 LENGTH = 0.380         # m: nose 80 + body 300 mm; the fins end flush with the tail
@@ -35,23 +31,9 @@ LUG_AFT = 0.300        # m: the lug's aft end from the nose tip (position 250 mm
 
 
 def _rocket():
-    r = from_dict({
-        "units": {"length": "mm", "mass": "g"},
-        "component": [{"kind": "nose", "shape": "ogive", "length": 80, "diameter": 30, "material": "PLA",
-                       "thickness": 1.5},
-                      {"kind": "body", "length": 300, "diameter": 30, "thickness": 0.8, "material": "cardboard"}],
-        "fins": [{"kind": "trapezoidal", "count": 3, "root_chord": 60, "tip_chord": 30, "span": 45, "sweep": 25,
-                  "thickness": 2.5, "material": "balsa"}],
-        "lug": [{"length": 50, "diameter": 5, "inner_diameter": 4, "position": 250, "material": "cardboard"}],
-        "mass": [{"name": "parachute", "mass": 10, "position": 150}],
-    })
+    r = make_rocket(lug=[{"length": 50, "diameter": 5, "inner_diameter": 4, "position": 250, "material": "cardboard"}])
     assert r.length == pytest.approx(LENGTH, abs=1e-12)
-    return dataclasses.replace(r, motor=MotorMount(constant_motor(), x_aft=r.length, delay=None),
-                               recovery=Recovery(kind="parachute", diameter=0.4, cd=1.3))
-
-
-def _no_drag(rocket):
-    return drag_mod.ConstantDrag(value=0.0, reference_area=rocket.reference_area)
+    return r
 
 
 def _eq_12b(m1: float, sin_theta: float):
@@ -86,7 +68,7 @@ def test_rail_exit_speed_is_memo_eq_12b_at_the_rail_travel(rail_length, degrees)
     speed, along = _eq_12b(structure_mass(r) + MOTOR_MASS, math.cos(math.radians(degrees)))
     t_exit = brentq(lambda t: along(t) - travel, 1e-6, BURN)
     assert 10.0 < speed(t_exit) < 30.0                 # (a rail exit a flyer meets: near the 15 m/s guideline)
-    for state in (rail_exit(r, launch, drag=_no_drag(r)), fly(r, launch, drag=_no_drag(r), eject="apogee").rail_exit):
+    for state in (rail_exit(r, launch, drag=no_drag(r)), fly(r, launch, drag=no_drag(r), eject="apogee").rail_exit):
         assert state.speed == pytest.approx(speed(t_exit), rel=1e-6)
         assert state.time == pytest.approx(t_exit, abs=1e-5)
 
@@ -95,7 +77,7 @@ def test_max_q_drag_free_is_half_rho_v_squared_at_burnout():
     """Drag-free and vertical, the speed peaks at burnout and q = ½ρV² with it (after it V falls at g while ρ
     changes by 1e-4 per metre): fly's max q is eq. 12b's burnout state in the USSA76 air there, its Mach V/a."""
     r = _rocket()
-    flight = fly(r, Launch(rail_length=1.0), drag=_no_drag(r), eject="apogee")
+    flight = fly(r, Launch(rail_length=1.0), drag=no_drag(r), eject="apogee")
     speed, along = _eq_12b(structure_mass(r) + MOTOR_MASS, 1.0)
     v2, h2 = speed(BURN), along(BURN)
     rho, sound = _air(h2)

@@ -194,10 +194,10 @@ RAIL_RK4_STEP = 5e-3
 
 
 def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RAIL_RK4_STEP):
-    """The rail phase alone by classical RK4 on a grid that steps through every thrust-curve point.
+    """The rail phase alone by classical RK4 on a grid that steps through every thrust-curve point (``_steps``).
 
-    Between curve points the forces are smooth, so RK4 keeps its 4th order; ``analyze`` uses this to
-    avoid importing scipy (a quarter of a second). The tests check it against the solve_ivp flight.
+    ``analyze`` uses this to avoid importing scipy (a quarter of a second). The tests check it against the
+    solve_ivp flight.
     Returns (exit time, state [x, z, vx, vz]) or None if the rocket never leaves the rail; a ValueError if
     the fixed step diverges (a drag far beyond the weight).
     """
@@ -210,35 +210,31 @@ def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RA
         return 0.0, np.zeros(4)
     if not v.can_lift(uz):
         return None
-    knots = [tk for tk in v.times if tk > 0] + [v.burn_time + 5.0]
-    t, y = 0.0, [0.0, 0.0, 0.0, 0.0]
-    for knot in knots:
-        n = max(1, math.ceil((knot - t) / h_max))
-        h = (knot - t) / n
-        for _ in range(n):
-            try:
-                y1 = rk4(t, y, h)
-            except (ZeroDivisionError, OverflowError):   # the state ran out of the atmosphere: diverged
-                raise ValueError(DIVERGED) from None
-            if diverged(y1):
-                raise ValueError(DIVERGED)
-            if y1[0] * ux + y1[1] * uz >= length:
-                # Secant on the step size for the exact exit (the distance is smooth within the step).
-                lo, hi, s_lo, s_hi = 0.0, h, y[0] * ux + y[1] * uz - length, y1[0] * ux + y1[1] * uz - length
-                for _ in range(30):
-                    mid = lo + (hi - lo) * s_lo / (s_lo - s_hi) if s_hi != s_lo else 0.5 * (lo + hi)
-                    ym = rk4(t, y, mid)
-                    s_mid = ym[0] * ux + ym[1] * uz - length
-                    if abs(s_mid) < 1e-12 * max(length, 1.0):
-                        break
-                    if s_mid < 0:
-                        lo, s_lo = mid, s_mid
-                    else:
-                        hi, s_hi = mid, s_mid
-                return t + mid, np.array(ym)
-            t, y = t + h, y1
-            if t > v.burn_time and y[2] * ux + y[3] * uz <= 0:
-                return None     # burned out on the rail and stopped
+    y = [0.0, 0.0, 0.0, 0.0]
+    for t, h in _steps(v.times, v.burn_time + 5.0, h_max):
+        try:
+            y1 = rk4(t, y, h)
+        except (ZeroDivisionError, OverflowError):   # the state ran out of the atmosphere: diverged
+            raise ValueError(DIVERGED) from None
+        if diverged(y1):
+            raise ValueError(DIVERGED)
+        if y1[0] * ux + y1[1] * uz >= length:
+            # Secant on the step size for the exact exit (the distance is smooth within the step).
+            lo, hi, s_lo, s_hi = 0.0, h, y[0] * ux + y[1] * uz - length, y1[0] * ux + y1[1] * uz - length
+            for _ in range(30):
+                mid = lo + (hi - lo) * s_lo / (s_lo - s_hi) if s_hi != s_lo else 0.5 * (lo + hi)
+                ym = rk4(t, y, mid)
+                s_mid = ym[0] * ux + ym[1] * uz - length
+                if abs(s_mid) < 1e-12 * max(length, 1.0):
+                    break
+                if s_mid < 0:
+                    lo, s_lo = mid, s_mid
+                else:
+                    hi, s_hi = mid, s_mid
+            return t + mid, np.array(ym)
+        y = y1
+        if t + h > v.burn_time and y[2] * ux + y[3] * uz <= 0:
+            return None     # burned out on the rail and stopped
     return None
 
 
@@ -247,17 +243,25 @@ def rail_track(v: Vehicle, launch: Launch, until: float) -> tuple[list[float], l
     ``_rail_rk4``'s grid through the thrust curve's points: a motor burnt out on the rail is fastest there."""
     _, _, ux, uz = rail_key(v, launch)
     rhs = rail_rhs(v, ux, uz)
-    t, y = 0.0, [0.0, 0.0, 0.0, 0.0]
-    ts, ys = [t], [y]
-    for knot in [tk for tk in v.times if 0 < tk < until] + [until]:
-        n = max(1, math.ceil((knot - t) / RAIL_RK4_STEP))
+    y = [0.0, 0.0, 0.0, 0.0]
+    ts, ys = [0.0], [y]
+    for t, h in _steps(v.times, until, RAIL_RK4_STEP):
+        y = [float(c) for c in rk4_step(rhs, t, y, h)]
+        ts.append(t + h)
+        ys.append(y)
+    return ts, ys
+
+
+def _steps(times, end: float, h_max: float):
+    """(t, h) of each RK4 step from 0 to ``end`` s, on a grid that steps through every thrust-curve point of
+    ``times`` before it (between them the forces are smooth, so RK4 keeps its 4th order), none longer than h_max."""
+    t = 0.0
+    for knot in [tk for tk in times if 0 < tk < end] + [end]:
+        n = max(1, math.ceil((knot - t) / h_max))
         h = (knot - t) / n
         for _ in range(n):
-            y = [float(c) for c in rk4_step(rhs, t, y, h)]
+            yield t, h
             t += h
-            ts.append(t)
-            ys.append(y)
-    return ts, ys
 
 
 def exit_mach(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> float | None:
