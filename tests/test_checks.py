@@ -183,7 +183,7 @@ def average_thrust_until(eng_time, eng_thrust, t_end):
 def test_the_mean_thrust_to_any_instant_is_every_trapezoid_to_it_summed_in_order():
     """``_average_thrust`` sums the trapezoids before the curve's last point before t_end once a motor (a sweep's
     variants each ask it to their own rail exit): to the bit the sum of all of them to t_end, in order."""
-    from windtunnel.checks import _average_thrust
+    from windtunnel.checks.climb import _average_thrust
     from windtunnel.inputs import motors
     for name in ("C6-5", "G80-7T", "1/2A3-2T"):
         motor, _ = motors.find(name)
@@ -625,7 +625,7 @@ def test_a_tiny_canopys_sinking_speed_is_not_said_as_its_landing(run_cli, tmp_pa
 def test_a_flight_to_landing_that_cannot_be_flown_is_a_no_go_said():
     """Whatever stops the recovery flight (here a motor curve too strong for the Mach range) is a failed check
     naming it, not recovery checks left out of a GO."""
-    from windtunnel.checks import _unflown_recovery
+    from windtunnel.checks.recovery import _unflown_recovery
     alpha = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml"))
     check = _unflown_recovery(alpha, "the flight reaches Mach 4")
     assert (check.name, check.status) == ("recovery", "fail") and "the flight reaches Mach 4" in check.message
@@ -779,7 +779,7 @@ def test_words_that_misled(run_cli, tmp_path):
 
 def test_a_flight_past_mach_0_8_says_its_fins_flutter_is_not_assessed(run_cli):
     """A balsa fin at Mach 2 got GO with no word of flutter: past FLUTTER_MACH it is said, with the max Mach."""
-    from windtunnel.checks import FLUTTER_MACH
+    from windtunnel.checks.margins import FLUTTER_MACH
     fast = json.loads(run_cli("analyze", EXAMPLES / "supersonic.toml", "--json")[1])
     check = next(c for c in fast["checks"] if c["name"] == "fin_flutter")
     mach = next(c for c in fast["checks"] if c["name"] == "margin_max_mach")["message"]
@@ -839,7 +839,7 @@ def test_the_envelope_line_of_a_margin_short_at_zero_alpha_says_so(run_cli):
                                              ("11000", "an"), ("110", "a"), ("1232", "a"), ("300", "a"), ("1.8", "a")])
 def test_a_size_gets_the_article_it_is_read_aloud_with(number, article):
     """The goal parachute was "a 87.14 cm parachute"."""
-    from windtunnel.checks import _article
+    from windtunnel.sentences import article as _article
     assert _article(number) == article
 
 
@@ -899,7 +899,7 @@ def test_words_made_when_read_are_the_checks_own():
     import copy
     import pickle
     from dataclasses import replace
-    from windtunnel.checks import Check
+    from windtunnel.checks.check import Check
 
     made = []
 

@@ -12,7 +12,8 @@ import pytest
 from conftest import EXAMPLES
 
 import windtunnel
-from windtunnel.checks import _comparison, assess
+from windtunnel.checks import assess
+from windtunnel.checks.check import _comparison
 from windtunnel.sided import nearest, pair, sided
 
 

@@ -398,7 +398,7 @@ def _stack(stages: int, cluster: str) -> str:
     (3, "single", True),    # three stages: 349 N·s (only the burning G80 was counted)
 ])
 def test_high_power_counts_every_motor_once_and_together(tmp_path, stages, cluster, high):
-    from windtunnel.checks import high_power
+    from windtunnel.checks.safety import high_power
     from windtunnel.inputs.motors import find
     path = tmp_path / f"{stages}-{cluster}.ork"
     path.write_text(_stack(stages, cluster), encoding="utf-8")

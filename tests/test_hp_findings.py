@@ -357,7 +357,7 @@ def test_an_adjustable_delay_drilled_to_0_is_told_to_drill_to_the_best(write_des
     assert check["status"] == "fail" and check["message"].startswith(
         "The H128W-14A drilled to 0 s: its charge fires at burnout") and "booster" not in check["message"]
     assert re.search(r"; drill it to \d+ s instead \(the maker's delay drilling tool\)\.$", check["message"])
-    from windtunnel.checks import _article
+    from windtunnel.sentences import article as _article
     assert [_article(w) for w in ("H128W-11", "J350W-14", "8 s", "F15-4")] == ["an", "a", "an", "an"]
 
 

@@ -6,7 +6,7 @@ import pytest
 
 from windtunnel import load
 from windtunnel.analysis import analyze
-from windtunnel.checks import cg_moved, margin_at, wind_flight_check
+from windtunnel.checks.wind import cg_moved, margin_at, wind_flight_check
 from windtunnel.flight.max_mach import cg_at
 from windtunnel.flight.trajectory import Launch, fly
 from windtunnel.flight.wind import Wind

@@ -71,7 +71,7 @@ def test_the_overstable_banner_says_why_once(o70_assessed):
 def test_the_memo_rule_met_leaves_nothing_for_the_crosswind_check_to_decide(o70_assessed):
     """Met, the memo-rule row said "…(memo fig. 9-17); the crosswind check decides.", as though it had not been; that
     clause is now only where the rule is not met (there the envelope decides)."""
-    from windtunnel.checks import _memo_rule
+    from windtunnel.checks.margins import _memo_rule
 
     row = next(c for c in o70_assessed.checks if c.name == "memo_rule")
     assert row.value == "1.62 cal"

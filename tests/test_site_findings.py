@@ -50,7 +50,7 @@ def test_a_landing_beyond_half_the_launch_sites_side_warns_and_is_counted(run_cl
 def test_a_landing_within_half_the_side_stays_information():
     """Inside the field (the pad at its middle): the row says where it lands and stays info."""
     import windtunnel
-    from windtunnel.checks import _class_of, _lift_off_mass
+    from windtunnel.checks.safety import _class_of, _lift_off_mass
     from windtunnel.launch_site import launch_site
     a = windtunnel.analyze(EXAMPLES / "alpha.toml")
     found = _class_of(a.rocket, _lift_off_mass(a))

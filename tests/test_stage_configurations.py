@@ -64,7 +64,7 @@ def test_the_last_stage_is_judged_at_its_own_max_mach_too():
     from types import SimpleNamespace
 
     from windtunnel import configurations, load
-    from windtunnel.checks import with_configurations
+    from windtunnel.checks.stages import with_configurations
     from windtunnel.flight.max_mach import FlightPoint
     from windtunnel.studies.assess import assess
 
@@ -91,7 +91,7 @@ def test_a_studys_upper_configurations_judged_on_their_margins_alone_judge_alike
     analyses, check for check, and the sustainer's own margins are the same numbers."""
     from windtunnel import configurations, load
     from windtunnel.analysis import analyze
-    from windtunnel.checks import with_configurations
+    from windtunnel.checks.stages import with_configurations
     from windtunnel.studies.assess import assess, with_upper_stages
 
     path = TWO_STAGE if design == "two_stage" else stubby

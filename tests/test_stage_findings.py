@@ -53,7 +53,7 @@ def test_lit_by_the_charge_itself_nothing_is_said(run_cli):
 def test_the_charge_into_the_joined_stage_is_found_for_an_ork_s_events(event):
     """OpenRocket's "automatic" ignition (the charge below, as "ejection") + 1.5 s, and "burnout" + 1.5 s (a
     timer): both fire the C6-0's charge 1.50 s before the sustainer lights, into its nozzle."""
-    from windtunnel.checks import upper_ignitions
+    from windtunnel.checks.stages import upper_ignitions
     from windtunnel.flight import drag, staging
     from windtunnel.flight.rail import Launch
     from windtunnel.inputs.design_stages import stack

@@ -57,7 +57,7 @@ def test_the_last_upper_stage_s_max_mach_is_timed_since_launch():
     from types import SimpleNamespace
 
     from windtunnel import configurations, load
-    from windtunnel.checks import with_configurations
+    from windtunnel.checks.stages import with_configurations
     from windtunnel.flight.max_mach import FlightPoint
     from windtunnel.studies.assess import assess
 

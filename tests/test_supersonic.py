@@ -332,7 +332,8 @@ def test_a_subsonic_leading_edge_lifts_as_linear_theory_s_delta_and_a_margin_res
     from types import SimpleNamespace
     from windtunnel.aero import supersonic
     from windtunnel.aero.barrowman import cp_edge_bound
-    from windtunnel.checks import Check, _edge_bounded
+    from windtunnel.checks.check import Check
+    from windtunnel.checks.margins import _edge_bounded
     from windtunnel.flight.max_mach import FlightPoint, edge_bound_line
     from windtunnel.stability import Thresholds
     # the ratio against the delta's closed form, E by a Simpson sum of √(1 − k² sin²φ) (independent of the AGM)
@@ -372,9 +373,10 @@ def test_an_upper_stage_s_margin_resting_on_a_subsonic_leading_edge_s_strip_lift
     passed on strip theory's lift alone. Now the stage's max-Mach and max-q points are bounded alike."""
     from types import SimpleNamespace
     from conftest import EXAMPLES
-    from windtunnel import checks
+    from windtunnel.checks import margins
     from windtunnel.aero.barrowman import cp_edge_bound
-    from windtunnel.checks import Check, _edge_bounded
+    from windtunnel.checks.check import Check
+    from windtunnel.checks.margins import _edge_bounded
     from windtunnel.stability import Thresholds
     text = (EXAMPLES / "supersonic.toml").read_text()
     for field, value in (("root_chord", 220), ("tip_chord", 10), ("span", 60), ("sweep", 210)):
@@ -398,7 +400,7 @@ def test_an_upper_stage_s_margin_resting_on_a_subsonic_leading_edge_s_strip_lift
     def bound(rocket, mach, cg):
         seen.append(mach)
         return 0.4, rocket.fins[0], 0.69, 74.0
-    monkeypatch.setattr(checks, "edge_bound_margin", bound)
+    monkeypatch.setattr(margins, "edge_bound_margin", bound)
     row = next(c for c in windtunnel.assess(EXAMPLES / "two_stage.toml").checks if c.name == "margin_stage_1")
     assert row.status == "warn" and "0.40 cal, below the 1 cal required" in row.message and seen, row
 
@@ -474,13 +476,13 @@ def test_a_staged_fly_bounds_the_stack_s_supersonic_first_burn_on_a_subsonic_edg
     margin_stage_k are. Now each configuration flown to a separation past Mach 1 is (the bound faked below the
     required margin: this stack's own is 3.6 cal)."""
     import json
-    from windtunnel import checks
+    from windtunnel.checks import margins
     from windtunnel.flight import max_mach
 
     def bound(rocket, mach, cg):
         return (0.4, rocket.fins[0], 0.69, 55.0) if mach > 1.0 else None
     monkeypatch.setattr(max_mach, "edge_bound_margin", bound)
-    monkeypatch.setattr(checks, "edge_bound_margin", bound)
+    monkeypatch.setattr(margins, "edge_bound_margin", bound)
     (tmp_path / "ss.toml").write_text(_SS_TWO_STAGE)
     code, out, err = run_cli("analyze", tmp_path / "ss.toml", "--json")
     row = next(c for c in json.loads(out)["checks"] if c["name"] == "margin_max_mach")

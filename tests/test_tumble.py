@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from windtunnel import analyze
-from windtunnel.checks import _spent_stages
+from windtunnel.checks.stages import _spent_stages
 from windtunnel.flight import drag as drag_mod
 from windtunnel.flight import spent
 from windtunnel.flight.rail import Launch

@@ -119,7 +119,7 @@ def judged(path, rocket, inputs, motor_specs=(), mach=0.3, min_margin=1.0, max_m
     configuration's margin too, the worst governing (a stack stable on the pad, its sustainer unstable, is no-go).
     ``options``: ``run``'s others, as typed. (analyze, and each row of analyze --all-configs)"""
     from .. import configurations
-    from ..checks import with_configurations
+    from ..checks.stages import with_configurations
     from . import stage_configs
     result = run(rocket, mach=mach, min_margin=min_margin, max_margin=max_margin, design=path,
                  config=inputs.get("config"), staged_inputs=(inputs, motor_specs), **options)
@@ -141,7 +141,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     the checks judge as fly flies them."""
     from .. import units
     from ..analysis import analyze
-    from ..checks import assess, flies_the_day, wind_flight
+    from ..checks import assess
+    from ..checks.wind import flies_the_day, wind_flight
     from ..errors import NotCovered
     from ..inputs.mesh.construction import measured
     from .fly import day_launch, design_rail

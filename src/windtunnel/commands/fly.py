@@ -615,7 +615,7 @@ def _margin_in_wind(rocket, flight):
     """Analyze's margin_in_wind check of a rigid flight in a wind: the margin at the largest angle of attack it
     reaches after rail exit, the CP there aero/alpha.py's at the flight's Mach there, the CG at rail exit (checks.
     wind_flight_check); None for a flight in still air, of a model not assessed, or that tumbles (said on its own)."""
-    from ..checks import in_wind, wind_flight_check
+    from ..checks.wind import in_wind, wind_flight_check
     if flight.dynamics is None or not in_wind(flight) or flight.dynamics.tumbled or rocket.incomplete:
         return None
     from ..analysis import analyze
@@ -631,8 +631,11 @@ def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None 
     (opening_height) or landing too fast under it (descent_rate), a delay the motor is not made with or its charge
     firing before an apogee deployment (ejection_delay). ``turned``: the flight whose turn is judged and its roll
     said (``_turning_most``'s; ``flight`` itself without)."""
-    from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, liftoff_weight,
-                          off_the_field, path_at_burnout, recovery_sayings)
+    from ..checks.climb import departure_from, path_at_burnout
+    from ..checks.ejection import delay_not_made
+    from ..checks.margins import fin_flutter
+    from ..checks.recovery import as_fly_says, recovery_sayings
+    from ..checks.safety import high_power, liftoff_weight, off_the_field
     from ..departure import burning_past_apogee
     from ..flight.rail import site_dict
     from ..mass import at_time
@@ -673,7 +676,7 @@ def _nominal_cd_said(rocket, flight) -> list[str]:
     """Analyze's descent_rate warning of a recovery ``cd`` above any device's of its kind (the memo's 1.3 on a
     canopy's nominal diameter, a canopy's 0.8 on a streamer), where it lands under it and not hard (said on its
     own), and main_opening's of a dual deploy's drogue with such a cd (the main opening slower than it would)."""
-    from ..checks import DESCENT_FAIL, drogue_cd_above_any, nominal_cd_above_any_canopy
+    from ..checks.descent import DESCENT_FAIL, drogue_cd_above_any, nominal_cd_above_any_canopy
     from ..flight.ejection import as_flown, main_never_opens
     rate = flight.descent_rate
     if rocket.recovery is None or flight.ejection is None or not rate or \
@@ -696,7 +699,7 @@ def _broken_rules(rocket, launch) -> tuple[str, ...]:
     """The safety code's rules the day's wind and launcher tilt break (launch_rules.py), each a sentence."""
     import math
 
-    from ..checks import high_power, wind_aloft
+    from ..checks.safety import high_power, wind_aloft
     from ..launch_rules import day_rules
     from ..mass import at_time
     rules = day_rules(launch.wind.speed, math.degrees(launch.angle), high_power(rocket, at_time(rocket).mass),
@@ -824,7 +827,7 @@ def _margins_flown(rocket, flight) -> dict:
     import numpy as np
 
     from ..analysis import analyze
-    from ..checks import margin_at
+    from ..checks.wind import margin_at
     a = analyze(rocket)
     if a.envelope is None:
         return {}

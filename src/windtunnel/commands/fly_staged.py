@@ -132,7 +132,7 @@ def stage_margins(phases, staged) -> list:
     """analyze's margin_stage_k rows (checks.stage_margin_checks) of the configurations flown (``phases[j]``: stages
     1…n − j), each analysed statically as analyze analyses it, the last upper stage's at its own burn's max Mach."""
     from .. import configurations
-    from ..checks import stage_margin_checks
+    from ..checks.stages import stage_margin_checks
     from ..stability import GO_MACH, Thresholds
     n, t = len(phases), Thresholds()   # (analyze's defaults: fly takes no --mach nor --min-margin)
     configs = configurations.each(n, lambda k: phases[n - k],
@@ -149,7 +149,7 @@ def upper_margin_warnings(phases, staged, launch, judged=()) -> list[str]:
     word.) ``judged``: analyze's margin_stage_k rows of phases[1:] (``stage_margins``), one said where it fails or
     warns, in place of this margin at the Mach it lights at where that is not below 0 (one number, analyze's: the
     SS two-stage's sustainer fails at 0.73 cal at ignition, and lit at Mach 1.06 read 1.0, with no word)."""
-    from ..checks import as_fly_says
+    from ..checks.recovery import as_fly_says
     from ..flight.lighting import ignition_margins
     from ..flight.results import rail_exit_warnings
     dyn = staged.flight.dynamics
@@ -225,8 +225,13 @@ def _with_recovery_findings(stack, staged, launch, eject: str | None = None):
     says it)."""
     import dataclasses
 
-    from ..checks import (as_fly_says, burning_at_apogee, delay_not_made, fin_flutter, high_power, liftoff_weight,
-                          opening_height, recovery_sayings, upper_ignitions)
+    from ..checks import burning_at_apogee
+    from ..checks.descent import opening_height
+    from ..checks.ejection import delay_not_made
+    from ..checks.margins import fin_flutter
+    from ..checks.recovery import as_fly_says, recovery_sayings
+    from ..checks.safety import high_power, liftoff_weight
+    from ..checks.stages import upper_ignitions
     from ..flight.rail import site_dict
     from ..mass import at_time
     weight = liftoff_weight(stack, at_time(stack).mass)   # (the whole stack on the pad, its bottom motor lit)
@@ -290,7 +295,10 @@ def with_stack_findings(stack, launch, staged):
     import dataclasses
 
     from ..analysis import analyze
-    from ..checks import as_fly_says, in_wind, off_the_field, path_at_burnout, staged_wind_check, tilted
+    from ..checks.climb import path_at_burnout
+    from ..checks.recovery import as_fly_says
+    from ..checks.safety import off_the_field
+    from ..checks.wind import in_wind, staged_wind_check, tilted
     from ..flight.rail import launch_in, rail_exit
     from ..flight.results import rail_exit_warnings
     from ..mass import at_time
@@ -406,7 +414,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")
     towards = f" towards {units.compass_text(f.landing.bearing)}" if f.landing.distance >= 1 else ""
     # (its descent rate, as fly's single-stage "descent rate": the JSON's landing.speed adds the drift's)
-    from ..checks import landing_text   # (beside descent_rate's limits, as analyze says it)
+    from ..checks.descent import landing_text   # (beside descent_rate's limits, as analyze says it)
     lines.append(f"    landing {f.landing.time + t0:.2f} s, descending at {landing_text(f.descent_rate)} m/s, "
                  f"{f.landing.distance:.0f} m from the pad{towards}")
     if in_wind is not None:   # the margins of the stages' analyses are at α 0: in the wind the CP moves forward

@@ -31,7 +31,8 @@ def descent(flight, how, offset: float, part=None) -> str:
         (f" towards {compass_text(land.bearing)}" if land.distance >= 1 else "")
     judged = _landing_judged(flight, how, part)   # (opening_height's estimate where it opens too low)
     about = "about " if judged is not how else ""
-    from ..checks import landing_text   # (as its note and spent_stage_K say it beside the landing check's limits)
+    # (as its note and spent_stage_K say it beside the landing check's limits)
+    from ..checks.descent import landing_text
     at = f"landing {land.time + offset:.2f} s at {about}{landing_text(judged.landing_speed)} m/s"
     if how.kind == spent.UNOPENED:
         return f"{at} with its recovery still packed, {where}"
@@ -67,7 +68,8 @@ def safety_notes(flight, how, part=None) -> list[str]:
         why = unopened_why(part)
         return [f"its recovery never deploys: it hits the ground at {how.landing_speed:.0f} m/s"
                 + (f"; {why}" if why else "")]
-    from ..checks import DESCENT_WARN, SPENT_LANDING_WORDS, cd_above_any, landing_text, spent_landing
+    from ..checks.descent import DESCENT_WARN, cd_above_any, landing_text
+    from ..checks.stages import SPENT_LANDING_WORDS, spent_landing
     notes = []
     judged = _landing_judged(flight, how, part)
     status = spent_landing(judged)   # as analyze's spent_stage_K judges it
@@ -94,7 +96,7 @@ def _landing_judged(flight, how, part):
     to slow it (the flight's own sink rate is under a canopy it never fills)."""
     from dataclasses import replace
 
-    from ..checks import lowest_opening
+    from ..checks.descent import lowest_opening
     from ..flight import spent
     low = lowest_opening(part, flight) if part is not None and how.kind == spent.RECOVERY else None
     if low is not None and low[0].height < low[0].needed:

@@ -6,7 +6,8 @@ from dataclasses import dataclass, replace
 
 from .. import kept
 from ..analysis import analyze
-from ..checks import assess as go_no_go, flies_the_day, wind_flight
+from ..checks import assess as go_no_go
+from ..checks.wind import flies_the_day, wind_flight
 from ..envelope import WIND_LIMIT
 from ..flight import drag
 from ..flight.atmosphere import Atmosphere
@@ -159,7 +160,7 @@ def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Condi
     if n < 2:
         return result
     from .. import configurations
-    from ..checks import with_configurations
+    from ..checks.stages import with_configurations
     c = conditions
     # (the configurations' own analyses are not kept: only what with_configurations reads of them is made; each
     # kept on its Rocket, which a sweep chunk's variants share where they leave its stages alone)

@@ -54,7 +54,8 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     assesses it alone."""
     from .. import envelope_chunk
     from ..aero import lateral_chunk
-    from ..checks import FLIGHT_STEP, flies_the_day
+    from ..checks import FLIGHT_STEP
+    from ..checks.wind import flies_the_day
     from ..flight import drag_chunk
     from ..flight.lockstep import fly_ahead
     from ..flight.max_mach import keep_ahead
