@@ -86,7 +86,7 @@ def test_a_plastic_nose_read_solid_that_moves_the_cg_little_warns(run_cli, write
 def test_a_plastic_nose_read_solid_that_moves_the_cg_under_005_cal_is_said_not_warned(run_cli, write_design):
     """A pod nose's 0.01 cal was a GO's headline ("GO — 1 warning, the first: …") and read "the launch margin 1.65
     cal, not 1.65": under SHELL_NOTED it is info, and a margin that prints the same is not given twice."""
-    from windtunnel.plausibility import SHELL_NOTED
+    from windtunnel.plausibility.thickness import SHELL_NOTED
     walled = nose('thickness = 1.0\nmaterial = "polystyrene"')   # the nose walled; a short plastic tail cone not
     tail = ('[[component]]\nkind = "transition"\nlength = 1\nfore_diameter = 24.8\naft_diameter = 24.4\n'
             'material = "polystyrene"\n[[fins]]')

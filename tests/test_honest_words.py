@@ -850,7 +850,7 @@ def test_a_pods_motor_fits_its_own_mount_never_the_main_tube(tmp_path):
     24 mm pod mount on a 24 mm main tube was a no-go ("wider than the inside of 'Body' it stands in"). The fit
     is now to the pod's own mount and tube: an 18 mm mount refuses a 24 mm motor on a 41 mm main tube, a 24 mm
     one takes it on a 24 mm main tube, and a mount wider than its pod's tube is named against that tube."""
-    from windtunnel.plausibility import motor_fit
+    from windtunnel.plausibility.motor_mount import motor_fit
 
     def fit(*args):
         (found,) = motor_fit(windtunnel.load(_pods(tmp_path, *args)))

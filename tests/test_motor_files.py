@@ -239,7 +239,7 @@ def test_a_curve_at_odds_with_its_designation_fails_motor_curve(factor, status, 
     import dataclasses
 
     from windtunnel import load
-    from windtunnel.plausibility import motor_curve
+    from windtunnel.plausibility.motor_file import motor_curve
     from conftest import EXAMPLES
     text = motors.bundled_file("Estes_C6.eng").read_text()
     (motor,) = motors.parse_eng(_scaled(text, factor), "c6.eng")
@@ -259,7 +259,7 @@ def test_a_motor_file_without_propellant_mass_is_said():
     import dataclasses
 
     from windtunnel import load
-    from windtunnel.plausibility import motor_curve
+    from windtunnel.plausibility.motor_file import motor_curve
     from conftest import EXAMPLES
     lines = motors.bundled_file("Estes_C6.eng").read_text().splitlines()
     header = next(i for i, line in enumerate(lines) if line.strip() and not line.startswith(";"))
@@ -280,7 +280,7 @@ def test_every_catalogue_motor_but_three_broken_files_is_in_its_designations_cla
     import dataclasses
 
     from windtunnel import load
-    from windtunnel.plausibility import motor_curve
+    from windtunnel.plausibility.motor_file import motor_curve
     from conftest import EXAMPLES
     rocket = load(EXAMPLES / "alpha.toml")
     found = {m.designation: [f.status for f in motor_curve(dataclasses.replace(
@@ -294,7 +294,7 @@ def _curve_findings(motor, rocket=None):
     import dataclasses
 
     from windtunnel import load
-    from windtunnel.plausibility import motor_curve
+    from windtunnel.plausibility.motor_file import motor_curve
     from conftest import EXAMPLES
     rocket = rocket or load(EXAMPLES / "alpha.toml")
     return motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor)))
@@ -308,7 +308,7 @@ def test_a_propellant_mass_too_small_for_the_curve_is_said():
     bound and the other files' masses; a Contrail hybrid's says its oxidiser may be left out."""
     import dataclasses
 
-    from windtunnel.plausibility import PROPELLANT_ISP
+    from windtunnel.plausibility.motor_file import PROPELLANT_ISP
     (j210,) = [m for m in motors.library() if m.designation == "J210" and m.manufacturer == "Cesaroni"]
     isp = j210.total_impulse / (j210.propellant_mass * motors.G0)
     (f,) = [f for f in _curve_findings(j210) if f.limit == f"≤ {PROPELLANT_ISP:.0f} s"]
@@ -337,7 +337,7 @@ def test_a_hybrids_propellant_mass_too_large_for_its_curve_is_said():
     motor's low figure (Quest's A8, 30 s) does not."""
     import dataclasses
 
-    from windtunnel.plausibility import HYBRID_ISP
+    from windtunnel.plausibility.motor_file import HYBRID_ISP
     (g234,) = [m for m in motors.library() if m.designation == "G234"]
     assert g234.case == "hybrid"
     (f,) = [f for f in _curve_findings(g234) if f.unit == "s"]
@@ -371,7 +371,7 @@ def test_motor_curve_reads_only_the_fractional_classes_there_are(designation, ch
     import dataclasses
 
     from windtunnel import load
-    from windtunnel.plausibility import motor_curve
+    from windtunnel.plausibility.motor_file import motor_curve
     from conftest import EXAMPLES
     rocket = load(EXAMPLES / "alpha.toml")
     motor = dataclasses.replace(rocket.motor.motor, designation=designation)   # a C6's 8.8 N·s curve

@@ -155,7 +155,7 @@ def test_a_curve_a_class_below_its_designation_warns_naming_the_file_and_its_num
 def test_the_letter_and_number_are_held_to_the_curve_generously(designation, flagged):
     """The C6's curve (8.82 N·s, 4.74 N average) under other names: a class off by more than 10 % of its bounds, or
     a number more than 5 times its average, warns; a C7 or C11 (2.3 times) is a name real files give so."""
-    from windtunnel.plausibility import motor_curve
+    from windtunnel.plausibility.motor_file import motor_curve
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")
     motor = dataclasses.replace(rocket.motor.motor, designation=designation)
     found = motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor)))
@@ -170,7 +170,7 @@ def test_no_consistent_published_file_is_flagged_by_its_name():
     321 N (its .eng and thrustcurve.org's index: J335). The Estes A8 (3.2 N) and A10T (2.4 N), a quarter to half
     their numbers, are real certified curves with a black-powder tail and pass."""
     from windtunnel.inputs import motor_file, motors
-    from windtunnel.plausibility import motor_curve
+    from windtunnel.plausibility.motor_file import motor_curve
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")
 
     def named(m):

@@ -731,7 +731,7 @@ def test_a_motor_overhanging_its_body_tube_mount_is_held_by_its_centering_rings(
                       + tube(name="Tail tube", length=0.02, radius="0.0325") + tail, rocket_extra=config))
     assert rocket.motor.x_aft == pytest.approx(0.4 + 0.04)   # behind 'Tail tube''s fore end, in the boat tail
     assert rocket.motor.bore == pytest.approx(0.018)
-    from windtunnel.plausibility import motor_fit
+    from windtunnel.plausibility.motor_mount import motor_fit
     (fit,) = motor_fit(rocket)
     assert fit.status == "pass", fit.message
     # Without the rings the C6 does sit loose, in the bore of the tube it lies along (not the tail tube).

@@ -72,7 +72,7 @@ def test_a_motor_in_a_pods_tube_is_held_by_that_tube():
     """The Centuri's sustainer by itself: its motor sits in the pod's tube (ST-730: 9.6393 mm radius, 0.5588 mm wall
     in the file), the pod's mount. It was checked against the bore of the body tube around the pod (ST-8157, 22 mm)
     and called loose "with no motor mount"."""
-    from windtunnel.plausibility import motor_fit
+    from windtunnel.plausibility.motor_mount import motor_fit
     rocket = load(CENTURI, stage=1)
     assert rocket.motor.bore == pytest.approx(2 * (0.0096393 - 0.0005588), rel=1e-6)
     (fit,) = motor_fit(rocket)

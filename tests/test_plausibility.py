@@ -148,12 +148,12 @@ def test_a_rocket_denser_than_steel_is_a_mass_in_another_unit(run_cli, write_des
     rocket = load(path)
     size = next(c for c in assess(windtunnel.analyze(rocket)).checks if c.name == "size")
     assert size.status == "fail" and "more than its outline full of steel" in size.message
-    import windtunnel.plausibility as plausibility
+    from windtunnel.plausibility.size import _enclosed
     r, length = 0.012, 0.070   # the tangent ogive: ρ = (R² + L²)/2R, V = π[Lρ² − L³/3 − (ρ − R)ρ² asin(L/ρ)]
     rho = (r * r + length * length) / (2 * r)
     ogive = math.pi * (length * rho ** 2 - length ** 3 / 3 - (rho - r) * rho ** 2 * math.asin(length / rho))
     cylinder = math.pi * r ** 2 * 0.200
-    assert plausibility._enclosed(rocket.body) == pytest.approx(ogive + cylinder, rel=1e-4)
+    assert _enclosed(rocket.body) == pytest.approx(ogive + cylinder, rel=1e-4)
     assert "size" not in checks_of(run_cli, write_design(BASE))   # in grams: 45 g, 380 kg/m³ of its outline
 
 
@@ -166,7 +166,7 @@ def test_a_motor_too_big_for_the_rocket_is_said_as_the_motor_s_problem_by_every_
         line = error_line(run_cli, command, EXAMPLES / "alpha.toml", "--motor", "K1100T")
         assert line == "windtunnel: error: --motor: the 398 mm motor reaches ahead of the nose tip", line
     import dataclasses
-    from windtunnel.plausibility import density_problem
+    from windtunnel.plausibility.size import density_problem
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")    # its motor 2 kg (no motor file is so dense: refused there)
     heavy = dataclasses.replace(rocket.motor, motor=dataclasses.replace(rocket.motor.motor, total_mass=2.0))
     assert density_problem(dataclasses.replace(rocket, motor=heavy)) is None
@@ -320,15 +320,15 @@ def test_swept_fins_overhanging_the_aft_end_analyse(run_cli, write_design):
 def test_the_findings_kept_by_body_and_motor_are_each_rockets_own():
     """``review`` keeps the findings other than the fins' by the body, length, motor, unit and source they read (a
     sweep of the fins shares them): each example's are the ones worked out afresh, one after another."""
-    from windtunnel import plausibility
+    from windtunnel.plausibility import body, fins, motor_file, motor_mount, review, size
     for path in sorted(EXAMPLES.glob("*.toml")):
         try:
             rocket = windtunnel.load(path)
         except Exception:   # noqa: BLE001 — an example that needs more than its file (a staged design's stage)
             continue
-        alone = (*plausibility._size(rocket), *plausibility.motor_fit(rocket), *plausibility.motor_curve(rocket),
-                 *plausibility._fins(rocket), *plausibility._body(rocket))
-        assert plausibility.review(rocket) == alone, path.name
+        alone = (*size._size(rocket), *motor_mount.motor_fit(rocket), *motor_file.motor_curve(rocket),
+                 *fins._fins(rocket), *body._body(rocket))
+        assert review(rocket) == alone, path.name
 
 
 def test_an_upper_stages_motor_that_does_not_fit_its_mount_is_no_go(run_cli, tmp_path):
@@ -342,7 +342,7 @@ def test_an_upper_stages_motor_that_does_not_fit_its_mount_is_no_go(run_cli, tmp
                               "wide, the motor mount's bore only 18 mm: it does not fit.")
     from windtunnel.inputs.motors import find
     from windtunnel.inputs.ork.load import load as ork_load
-    from windtunnel.plausibility import motor_fit
+    from windtunnel.plausibility.motor_mount import motor_fit
     two_stage = ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"
     (found,) = motor_fit(ork_load(two_stage, motors={1: find("K1100T")}))
     assert found.status == "fail" and found.message.startswith("the K1100T carried unlit in 'Sustainer Aft Airframe'")
@@ -574,7 +574,7 @@ def test_a_fin_outline_s_tip_chord_is_numpy_s_whether_its_points_are_few_or_many
     """``_tip_chord`` loops over a few points as plain floats and leaves many to numpy: the same chord either way,
     to the bit (a trapezoid's 4 corners and an elliptical outline's 181)."""
     import numpy as np
-    from windtunnel.plausibility import _tip_chord
+    from windtunnel.plausibility.fins import _tip_chord
     span = 0.08
     points = np.random.default_rng(n).uniform(0.0, 0.1, (n, 2))
     points[: (n + 1) // 2, 1] = span - 5e-10   # about half at the tip (within its 1e-9 m)
@@ -588,15 +588,15 @@ def test_a_motor_files_masses_are_read_against_the_catalogue_once(monkeypatch):
     from dataclasses import replace
 
     import windtunnel
-    from windtunnel import plausibility
+    from windtunnel.plausibility import motor_file
     from conftest import EXAMPLES
 
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")   # its motor a file of its own: not the catalogue's
     assert not rocket.motor.motor.source.startswith("bundled:")
-    plausibility._masses_off.cache_clear()
+    motor_file._masses_off.cache_clear()
     asked = []
-    looked_up = plausibility._catalogue_masses
-    monkeypatch.setattr(plausibility, "_catalogue_masses", lambda motor: asked.append(motor) or looked_up(motor))
-    found = [plausibility.motor_mass(replace(windtunnel.load(EXAMPLES / "alpha.toml"), name=name))
+    looked_up = motor_file._catalogue_masses
+    monkeypatch.setattr(motor_file, "_catalogue_masses", lambda motor: asked.append(motor) or looked_up(motor))
+    found = [motor_file.motor_mass(replace(windtunnel.load(EXAMPLES / "alpha.toml"), name=name))
              for name in ("a", "b", "c")]
     assert len(asked) == 1 and found == [[], [], []]

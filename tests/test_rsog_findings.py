@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import windtunnel
 from windtunnel import plausibility
+from windtunnel.plausibility import masses
 
 from conftest import EXAMPLES, ROOT, analyzed
 
@@ -37,11 +38,11 @@ def test_the_whole_rocket_weighed_and_typed_as_a_mass_item_is_asked_about(run_cl
     # weighed without its motor (20 g for a 20.4 g airframe): asked about too; a payload that weighs a part of the
     # rocket, or a nose weight as heavy as the rest (inside the nose cone: 25 g of lead in a 28 g rocket is built), not
     empty = write_design(ALPHA + whole.replace("42", "20"), "empty.toml")
-    empty = plausibility._whole_rocket_masses(windtunnel.load(empty))
+    empty = masses._whole_rocket_masses(windtunnel.load(empty))
     assert [f.status for f in empty] == ["warn"] and "(20.4 g without its motor)" in empty[0].message
     for item, name in ((whole.replace("42", "12"), "payload.toml"),            # a part of the rocket's weight
                        (whole.replace("position = 135", "position = 40"), "lead.toml")):   # a nose weight
-        assert plausibility._whole_rocket_masses(windtunnel.load(write_design(ALPHA + item, name))) == []
+        assert masses._whole_rocket_masses(windtunnel.load(write_design(ALPHA + item, name))) == []
 
 
 def test_a_design_with_no_motor_is_not_said_to_open_its_chute_at_the_motor_s_charge(write_design):

@@ -11,7 +11,7 @@ import windtunnel
 from windtunnel import meshing
 from windtunnel.commands.common import with_motor
 from windtunnel.inputs.motors import find
-from windtunnel.plausibility import motor_fit
+from windtunnel.plausibility.motor_mount import motor_fit
 
 ROOT = Path(__file__).resolve().parents[1]
 CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh",

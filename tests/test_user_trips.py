@@ -312,7 +312,7 @@ def test_a_motor_tube_left_sticking_out_is_named():
 def test_a_loose_motor_in_an_ork_is_told_how_to_fix_it_in_openrocket():
     """The EP-R1's C6 (18 mm) sits in its 20.8 mm motor-module tube: the advice was a design file's
     "[motor] mount_diameter", which an OpenRocket user has nowhere to type."""
-    from windtunnel.plausibility import motor_fit
+    from windtunnel.plausibility.motor_mount import motor_fit
     loose = [f for f in motor_fit(windtunnel.load(REAL / "epr1_rocket.ork")) if "sits loose" in f.message]
     assert loose and "in OpenRocket" in loose[0].message and "mount_diameter" not in loose[0].message
 

@@ -200,7 +200,7 @@ def test_a_motor_loose_in_its_mount_is_not_said_to_fit(write_design, mount, loos
     """An 18 mm C6 in a 22 mm mount (or a mount in the wrong unit) was "pass: the C6 fits the motor mount's
     bore"; it needs an adapter the model does not hold. (A 24 mm mount, wider than the 23 mm inside of the
     Alpha's tube, is no loose fit but no rocket at all: motor_fit fails it, tests/test_high_power.py.)"""
-    from windtunnel.plausibility import motor_fit
+    from windtunnel.plausibility.motor_mount import motor_fit
     text = (ROOT / "examples" / "alpha.toml").read_text(encoding="utf-8")
     text = re.sub(r"mount_diameter = 18", mount, text).replace('file = "Estes_C6.eng"', 'designation = "C6-5"')
     found = motor_fit(windtunnel.load(write_design(text)))

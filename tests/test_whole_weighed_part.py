@@ -3,7 +3,7 @@ test_rsog_findings, asked of a part whose weight is many times what its material
 from __future__ import annotations
 
 import windtunnel
-from windtunnel import plausibility
+from windtunnel.plausibility import masses
 
 from conftest import EXAMPLES, analyzed
 
@@ -30,7 +30,7 @@ def test_the_whole_rocket_weighed_and_typed_as_the_nose_cone_s_mass_is_asked_abo
     assert f"read as its material's 5.11 g, the launch margin is {other} cal, not 3.49" in size["message"]
     # weighed without its motor (20 g, the rest reading 19.5 g): asked about too
     empty = windtunnel.load(write_design(SMALL.replace(WEIGHED, 'mass = "20 g"'), "empty.toml"))
-    said = plausibility._whole_rocket_masses(empty)
+    said = masses._whole_rocket_masses(empty)
     assert [f.status for f in said] == ["warn"] and "(19.5 g without its motor)" in said[0].message
 
 
@@ -43,8 +43,8 @@ def test_a_nose_heavy_for_its_material_but_not_many_times_it_is_not_asked_about(
     start, end = alpha.index("[[mass]]"), alpha.index("[motor]")
     light = alpha[:start] + alpha[end:]
     heavy = windtunnel.load(write_design(light.replace(WEIGHED, 'mass = "10.6 g"'), "heavy.toml"))
-    assert plausibility._whole_rocket_masses(heavy) == []
+    assert masses._whole_rocket_masses(heavy) == []
     thin = light.replace(WEIGHED, 'mass = "10.6 g"').replace("thickness = 1.5 ", "thickness = 0.6 ", 1)
-    said = plausibility._whole_rocket_masses(windtunnel.load(write_design(thin, "thin.toml")))
+    said = masses._whole_rocket_masses(windtunnel.load(write_design(thin, "thin.toml")))
     assert [f.status for f in said] == ["warn"] and "4.89 times what its polystyrene weighs" in said[0].message
     assert "(9.47 g without its motor): is it the whole rocket, weighed?" in said[0].message

@@ -38,7 +38,7 @@ def load(path, **options):
         0.27
     """
     from .inputs import load as read
-    from .plausibility import refuse_implausible
+    from .plausibility.size import refuse_implausible
     from .errors import InputError
     _path(path, "path", "a file path (.toml, .stl, .obj, .ply, .3mf or .ork)")
     try:

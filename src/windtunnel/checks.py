@@ -60,8 +60,12 @@ from .limits import SAFETY_CODE_WIND
 from .lumped import design_of
 from .model import PARACHUTE_CD, part_alone
 from .ready_line import NOT_FLOWN
-from .plausibility import (SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
-                           solid_shells, stage_motor_position, written_unit)
+from .plausibility import review
+from .plausibility.finding import written_unit
+from .plausibility.mass_units import mass_unit_slip, outweighing_slip
+from .plausibility.motor_file import motor_curve
+from .plausibility.motor_mount import stage_motor_position
+from .plausibility.thickness import SHELL_LIMIT, solid_shells
 from .safety_code import LAUNCH_MASS, classify
 from .sentences import article as _article, capitalised
 

@@ -55,7 +55,7 @@ BURIED_SHARE = 0.05
 
 class Place(NamedTuple):
     """A finding about a pod set's place: ``incomplete`` (no margin can be judged; ``sentence`` is a reason for
-    ``Rocket.incomplete``) or a warning (plausibility.py shows it as a ``body`` check)."""
+    ``Rocket.incomplete``) or a warning (plausibility/body.py shows it as a ``body`` check)."""
     pod: str
     incomplete: bool
     sentence: str

@@ -17,7 +17,7 @@ where it overstates, as it does a flat wing's (π A where slender-body theory gi
 (Munk 1924; R. T. Jones 1946: lift = ρ V w m′/ρ, m′ the trailing cross-section's apparent mass) gives a thin ring
 m′ = 2ρπ r_i²: the air outside it, and the air through it, turned with it. That is CNα = 4π r_i²/A_ref a tube
 (``slender_cn_alpha``), half lifting line's limit there; it is the lower of the two below A = π/2 (a tube more than
-0.64 bores long). The analysis reads the margin both ways (plausibility.py ``_long_tube_fins``).
+0.64 bores long). The analysis reads the margin both ways (plausibility/fins.py ``_long_tube_fins``).
 """
 from __future__ import annotations
 

@@ -277,7 +277,7 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
                motor_specs=()):
     """The Rocket from DESIGN (or the bundled example), with only the input options actually given;
     ``motor_specs`` ("C6-5", "2=C6-0", a .eng file) replace the design's motors, per stage for an .ork."""
-    from ..plausibility import refuse_implausible
+    from ..plausibility.size import refuse_implausible
 
     path = resolve_design(design)
     given = dict(units=units, axis=axis, nose=nose, material=material, density=density, wall=wall,

@@ -549,14 +549,14 @@ def _launch_said(path, rail_text, site_text, config, launch, angle=None, tempera
 def motor_curve_said(rocket) -> list[str]:
     """Analyze's motor_curve findings of the rocket's burning motor (its curve, and its file's masses against the
     catalogue's: the masses it flies), as fly warns of them."""
-    from ..plausibility import motor_curve, motor_mass
+    from ..plausibility.motor_file import motor_curve, motor_mass
     return [f.message + (" (analyze: no-go)" if f.status == "fail" else "")
             for f in (*motor_curve(rocket), *motor_mass(rocket))]
 
 
 def motor_fit_said(findings) -> list[str]:
     """The first of analyze's motor_fit fails among ``findings``, as fly warns of it: what its flight is of."""
-    from ..plausibility import POSITION_READ
+    from ..plausibility.motor_mount import POSITION_READ
     return [f"{f.message} (analyze: no-go); " + ("this is the flight of the motor where the file places it, not "
                                                  "where it was meant" if POSITION_READ in f.message else
                                                  "this is the flight of a rocket that cannot be built so")
@@ -568,7 +568,7 @@ def solid_shells_said(rocket, uppers=(), of: str = "flight") -> list[str]:
     its), as fly and pivot (``of``: "test") warn of it: the CG flown is that solid part's, and its margins and
     apogee with it (the Alpha III's solid nose flew 2.88 cal at rail exit and 343 m, in silence, where its wall
     gives 1.52 cal)."""
-    from ..plausibility import solid_shells
+    from ..plausibility.thickness import solid_shells
     return [f.message + (" (analyze: no-go)" if f.status == "fail" else "") + f"; this {of} is of it read solid"
             for f in solid_shells(rocket, uppers) if f.status != "info"]
 
@@ -578,7 +578,7 @@ def _with_motor_findings(rocket, flight):
     analyze's motor_fit fails them: the flight is of a rocket that cannot be built so, or not the one meant), a
     plastic part read solid (its body check) and analyze's motor_curve findings (a curve classes off its
     designation, times the file listed out of order, no propellant mass), in analyze's words."""
-    from ..plausibility import motor_fit
+    from ..plausibility.motor_mount import motor_fit
     misfit = motor_fit_said(motor_fit(rocket)) + solid_shells_said(rocket)
     curve = motor_curve_said(rocket)
     if not misfit + curve:

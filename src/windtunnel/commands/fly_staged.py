@@ -113,7 +113,7 @@ def _with_motor_findings(phases, staged):
     import dataclasses
 
     from ..configurations import label
-    from ..plausibility import motor_fit, stage_motor_position
+    from ..plausibility.motor_mount import motor_fit, stage_motor_position
     from .fly import motor_curve_said, motor_fit_said, solid_shells_said
     names = [p.stage or p.name for p in staged.phases] + [staged.flight_stage or staged.flight_name]
     fits = [*motor_fit(phases[0]), *(f for name, rocket in zip(names[1:], phases[1:])

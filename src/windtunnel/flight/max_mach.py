@@ -213,7 +213,7 @@ def too_fast(mach: float, climb: float | None = None, rocket: Rocket | None = No
     ``rocket``: the one flown, whose motor, where it does not fit (analyze's motor_fit fail), is said first: that,
     not the Mach, is what is wrong (a 75 mm M motor in a 54 mm bore was told only to fly a smaller motor)."""
     if rocket is not None:
-        from ..plausibility import motor_fit   # (lazily: the checks' module, not the flight's)
+        from ..plausibility.motor_mount import motor_fit   # (lazily: the checks' module, not the flight's)
         misfit = next((f.message for f in motor_fit(rocket) if f.status == "fail"), None)
         if misfit:
             return f"{misfit}; flown anyway, {too_fast(mach, climb)}"

@@ -717,7 +717,7 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
         placed = parts_sized(data, table, base, partial, file)
         overlapping = placed.pop("incomplete")
     except InputError:   # a part refused in a rocket of no model's size (an inch file declared mm: "the motor
-        from ..plausibility import size_error   # reaches ahead of the nose tip"): the units are what is off
+        from ..plausibility.size import size_error   # reaches ahead of the nose tip"): the units are what is off
         error = size_error(replace(partial, length_unit=length_unit), "units", file) if "units" in data else None
         if error is not None:
             raise error from None
@@ -768,7 +768,7 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
         lengths = [c["length"] for c in raw_components if isinstance(c.get("length"), (int, float))
                    and not isinstance(c["length"], bool) and math.isfinite(c["length"])]
         if metres and lengths and min(lengths) > 0:   # a size out of range in a file read in
-            from ..plausibility import units_missing   # metres: the missing unit is the slip
+            from ..plausibility.size import units_missing   # metres: the missing unit is the slip
             _units_misplaced(data, file)
             units_missing(sum(lengths), file, "units" in data)
         raise
@@ -843,7 +843,7 @@ def _bevels_on_wedges(bevelled: list, section: str | None, file: str) -> None:
 
 def _units_unsaid(data: dict, file: str, body, motor=None) -> None:
     """``units_missing`` of a file read in metres (``data``: its top level), with its ``motor`` as a ruler."""
-    from ..plausibility import motor_ruler, units_missing
+    from ..plausibility.size import motor_ruler, units_missing
     _units_misplaced(data, file)
     units_missing(body[-1].x1, file, "units" in data, motor_ruler(tuple(body), motor))
 
@@ -1050,7 +1050,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
     if t.bare_length("thickness"):   # a number without its unit (0.125, "1/8"): it may be the slip
-        from ..plausibility import fin_thickness_slip
+        from ..plausibility.thickness import fin_thickness_slip
         slip = fin_thickness_slip(units.to(thickness, t.length_unit), t.length_unit, float(root_te))
         if slip is not None:
             raise t.error("thickness", slip)

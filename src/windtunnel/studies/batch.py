@@ -200,7 +200,7 @@ def run_chunk(items: list[tuple[int, str, str | None]], options: BatchOptions) -
 def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from ..inputs import load
     from ..inputs import MESH_SUFFIXES
-    from ..plausibility import refuse_implausible
+    from ..plausibility.size import refuse_implausible
     from .assess import assess_file, with_own_launch, with_saved_wind
     from .rows import analysis_row, failure
 
@@ -254,7 +254,7 @@ def on_motor(path: Path, given: dict, options: BatchOptions):
     from ..commands.common import motored
     from ..commands.report import INPUT_OPTIONS
     from ..inputs import MESH_SUFFIXES, load, staged
-    from ..plausibility import refuse_implausible
+    from ..plausibility.size import refuse_implausible
     rocket = motored(path, given, options.motors)
     refuse_implausible(rocket, str(path), "units" in given)
     inputs = {name: given.get(name) for name in INPUT_OPTIONS}

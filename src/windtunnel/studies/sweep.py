@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..inputs import design, design_stages
-from ..plausibility import refuse_implausible
+from ..plausibility.size import refuse_implausible
 from .assess import Conditions, assess, staged_steps, vehicle_for, with_own_launch, with_upper_stages
 from .rows import analysis_row, failure, flight_row
 from .collector import paused

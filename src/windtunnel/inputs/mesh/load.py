@@ -194,8 +194,8 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
 
 def _given_size_error(rocket: Rocket, file: str) -> InputError | None:
     """The refusal of --units that makes the mesh no rocket's length, as without a --with file."""
-    from ... import plausibility
-    return plausibility.size_error(rocket, "--units", file)
+    from ...plausibility.size import size_error
+    return size_error(rocket, "--units", file)
 
 
 def _refuse_size(rocket: Rocket, read: _Read, units: str | None, file: str) -> None:
@@ -208,9 +208,10 @@ def _refuse_size(rocket: Rocket, read: _Read, units: str | None, file: str) -> N
 def _refuse_unreadable_size(rocket: Rocket, file: str) -> None:
     """A mesh declaring no unit whose size no reading --units takes makes a rocket's: refused saying so, and
     naming micron when that reading fits (a model exported 1000× too large), which --units does not take."""
-    from ... import plausibility, units as units_mod
+    from ... import units as units_mod
     from ...limits import RANGES, READINGS, fitting_unit
-    problem = plausibility.size_problem(rocket)
+    from ...plausibility.size import size_problem
+    problem = size_problem(rocket)
     r = RANGES["rocket_length"]
     number = units_mod.to(rocket.length, rocket.length_unit)        # in the file's own numbers
     if problem is None or fitting_unit(number, r.low, r.high, exclude=rocket.length_unit) is not None:
@@ -227,13 +228,14 @@ def _refuse_declared_size(rocket: Rocket, declared: str, file: str) -> None:
     declared micron): refused naming it, with the --units reading of the file's own numbers that their sizes
     fit, as for a file declaring none (``mesh_scale.infer_units``). The size check after loading named
     --units, not given, and a reading of the numbers converted from micron: it led from one unit to the next."""
-    from ... import plausibility, units as units_mod
+    from ... import units as units_mod
+    from ...plausibility.size import size_problem
     from .read import unit_declared
     raw = 1e-6 if declared == "um" else units_mod.LENGTH[declared]      # one of the file's units, in m
     size = mesh_scale.Size(rocket.length / raw, rocket.reference_diameter / raw,
                            rocket.fins[0].thickness / raw if rocket.fins else None)
     unit, fitting, how = mesh_scale.infer_units(size)
-    problem = plausibility.size_problem(rocket)
+    problem = size_problem(rocket)
     if problem is None and declared != "um" and declared not in fitting \
             and (beyond := mesh_scale.beyond_any(size, declared)):
         # A length some rocket has, but a width or fins no rocket has (millimetre numbers declared inch: 8.3 m
