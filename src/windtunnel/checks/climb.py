@@ -15,7 +15,7 @@ from ..flight.atmosphere import G0
 from ..flight.rail import RAIL_SPEED_GUIDELINE, air_of
 from ..flight.vehicle import rail_short, rail_unguided
 from ..model import part_alone
-from ..plausibility import mass_unit_slip, outweighing_slip
+from ..plausibility.mass_units import mass_unit_slip, outweighing_slip
 from ..sentences import capitalised
 from .check import Check, _sentence
 from .wind import in_wind, wind_flight

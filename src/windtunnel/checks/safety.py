@@ -8,7 +8,7 @@ from .. import kept
 from ..sided import sided
 from ..analysis import assessed
 from ..flight.atmosphere import G0
-from ..plausibility import outweighing_slip
+from ..plausibility.mass_units import outweighing_slip
 from ..safety_code import LAUNCH_MASS, classify
 from .check import Check, _sentence
 from .wind import _wind_of

@@ -13,7 +13,7 @@ from ..flight.rail import air_of
 from ..flight.results import DEPLOYMENT_SPEED_WARNING
 from ..limits import SAFETY_CODE_WIND
 from ..model import PARACHUTE_CD
-from ..plausibility import written_unit
+from ..plausibility.finding import written_unit
 from ..sentences import article as _article
 from .check import Check
 from .descent import (DESCENT_FAIL, DESCENT_FLOAT, DESCENT_GOAL, DESCENT_WARN, OPENING_NO_GO, _descent, landing_text,

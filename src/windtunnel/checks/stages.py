@@ -15,7 +15,9 @@ from ..flight.lighting import early_charge, lighting
 from ..flight.rail import RAIL_SPEED_GUIDELINE
 from ..flight.results import through_air
 from ..lumped import design_of
-from ..plausibility import SHELL_LIMIT, motor_curve, solid_shells, stage_motor_position
+from ..plausibility.motor_file import motor_curve
+from ..plausibility.motor_mount import stage_motor_position
+from ..plausibility.thickness import SHELL_LIMIT, solid_shells
 from .check import Check, _cal, _of_finding, _ordered, _sentence
 from .margins import _edge_bounded, _fins_at_speed, static_margins
 from .climb import THRUST_TO_WEIGHT_WARN
