@@ -44,7 +44,7 @@ def test_a_study_assessment_of_a_staged_flight_equals_analyzes_check_by_check():
     from windtunnel import load
     from windtunnel.commands.analyze import run
     from windtunnel.inputs import staged
-    from windtunnel.inputs.design import launch_conditions
+    from windtunnel.inputs.design.launch import launch_conditions
     from windtunnel.studies.assess import Conditions, assess, with_own_launch
 
     for path in (TWO_STAGE, TWO_STAGE_ORK):

@@ -16,6 +16,7 @@ import pytest
 import windtunnel
 from windtunnel.errors import InputError
 from windtunnel.inputs import design
+from windtunnel.inputs.design.keys import BARE_KIND
 from windtunnel.studies import vary
 
 from conftest import EXAMPLES, ROOT
@@ -214,12 +215,12 @@ def test_a_list_in_several_units_is_one_numeric_column():
 
 
 def test_every_field_the_reader_reads_as_a_quantity_has_its_bare_unit():
-    """design.BARE_KIND names each key the reader reads with ``length(``, ``mass(`` or ``angle(``."""
-    source = "".join((ROOT / "src" / "windtunnel" / "inputs" / f).read_text()
-                     for f in ("design.py", "design_stages.py"))
+    """keys.BARE_KIND names each key the reader reads with ``length(``, ``mass(`` or ``angle(``."""
+    inputs = ROOT / "src" / "windtunnel" / "inputs"
+    source = "".join(f.read_text() for f in (*sorted((inputs / "design").glob("*.py")), inputs / "design_stages.py"))
     for method, kind in (("length", "length"), ("mass", "mass"), ("angle", "angle")):
         for key in set(re.findall(rf'\.{method}\("(\w+)"', source)):
-            assert design.BARE_KIND.get(key) == kind, key
+            assert BARE_KIND.get(key) == kind, key
 
 
 @pytest.mark.parametrize("spec, words", [

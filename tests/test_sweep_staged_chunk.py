@@ -12,6 +12,8 @@ from conftest import EXAMPLES
 from windtunnel.flight import drag
 from windtunnel.flight.atmosphere import Atmosphere
 from windtunnel.inputs import design, design_stages
+from windtunnel.inputs.design import assembly
+from windtunnel.inputs.design.launch import launch_table
 from windtunnel.studies import sweep, vary
 from windtunnel.studies.assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
 from windtunnel.studies.rows import analysis_row, failure
@@ -23,7 +25,7 @@ def _alone(data: dict, file: str) -> dict:
     """The variant's row as the sweep made it before it shared its readings: everything read afresh."""
     base = TWO_STAGE.parent
     try:
-        options = with_own_launch(Conditions(), design.launch_table(data, file))
+        options = with_own_launch(Conditions(), launch_table(data, file))
         rocket = design.from_dict(data, file, base=base)
     except Exception as exc:   # noqa: BLE001 — the sweep's row of a variant that fails
         return {"error": failure(exc)}
@@ -484,8 +486,8 @@ def test_a_stage_whose_fin_mass_or_lug_tables_changed_has_those_read_alone_as_re
              ({**data, "stage": [{**sustainer, "fins": [sustainer["fins"][0], {**second, "count": 6, "roll": 0}]},
                                  booster]}, False)]               # half its fins in the first's planes
     whole = []
-    sized = design.parts_sized
-    monkeypatch.setattr(design, "parts_sized", lambda *a, **k: whole.append(k.get("top")) or sized(*a, **k))
+    sized = assembly.parts_sized
+    monkeypatch.setattr(assembly, "parts_sized", lambda *a, **k: whole.append(k.get("top")) or sized(*a, **k))
 
     def outcome(read):
         try:

@@ -7,6 +7,7 @@ import tomllib
 import numpy as np
 import pytest
 
+from windtunnel.errors import InputError
 from windtunnel.flight import body, drag
 from windtunnel.flight.rail import Launch
 from windtunnel.flight.vehicle import vehicle_of
@@ -188,7 +189,7 @@ def test_an_openrocket_file_keeps_its_three_sections():
 def test_a_bevel_under_the_file_s_wedge_in_any_case_is_read_and_a_misspelt_one_answered_first(write_design):
     rocket = design.load(write_design('fin_section = "Wedge"\n' + GOOD + "bevel = 8\n"))
     assert (rocket.fin_section, rocket.fins[0].section, rocket.fins[0].bevel) == ("wedge", None, pytest.approx(0.008))
-    with pytest.raises(design.InputError, match=r"fin_section: unknown value 'dimond' \(did you mean 'wedge'\?"):
+    with pytest.raises(InputError, match=r"fin_section: unknown value 'dimond' \(did you mean 'wedge'\?"):
         design.load(write_design('fin_section = "dimond"\n' + GOOD + "bevel = 8\n"))
 
 
@@ -197,13 +198,13 @@ def test_a_pod_s_and_a_stage_s_bevel_are_held_to_their_section():
                 "material": "balsa", "bevel": 5}   # (GOOD is in mm)
     data = tomllib.loads(GOOD)
     data["pod"] = [{"offset": 20, "position": 150, "fins": [pod_fins]}]
-    with pytest.raises(design.InputError, match=r"pod\[0\]\.fins\[0\]\.bevel: a bevel is a wedge section's"):
+    with pytest.raises(InputError, match=r"pod\[0\]\.fins\[0\]\.bevel: a bevel is a wedge section's"):
         from_dict(data)
     pod = from_dict({**data, "fin_section": "wedge"}).pods[0]
     assert pod.fins[0].bevel == pytest.approx(0.005)
     staged = tomllib.loads((EXAMPLES / "two_stage.toml").read_text())
     staged["stage"][0]["fins"][0]["bevel"] = 5
-    with pytest.raises(design.InputError, match=r"fins\[0\]\.bevel: a bevel is a wedge section's"):
+    with pytest.raises(InputError, match=r"fins\[0\]\.bevel: a bevel is a wedge section's"):
         from_dict(staged, str(EXAMPLES / "two_stage.toml"), EXAMPLES)
     assert from_dict({**staged, "fin_section": "wedge"}, str(EXAMPLES / "two_stage.toml"), EXAMPLES).fin_section == \
         "wedge"

@@ -1,10 +1,15 @@
 """One-line refusals whose words misled (a design tester's and an air tester's findings): each now names what was
 meant, in the file's own units, and the inputs a flyer pastes are read as meant."""
+import tomllib
+
 import pytest
 
 from windtunnel import materials, units
 from windtunnel.commands.fly import site_altitude
+from windtunnel.errors import InputError
 from windtunnel.inputs import design
+from windtunnel.inputs.design.keys import COMPONENT_KEYS, unknown_key_hint
+from windtunnel.inputs.design.launch import launch_conditions
 
 from test_design_errors import GOOD
 
@@ -57,7 +62,7 @@ def test_a_slip_is_refused_with_what_was_meant(label, text, field, message, writ
 
 
 def test_a_pods_component_says_its_pod_places_it():
-    hint = design.unknown_key_hint("position", {}, design.COMPONENT_KEYS, design.COMPONENT_KEYS,
+    hint = unknown_key_hint("position", {}, COMPONENT_KEYS, COMPONENT_KEYS,
                                    "pod[0].component[1]")
     assert "the [[pod]]'s position places its stack" in hint
 
@@ -66,13 +71,13 @@ def test_a_wall_of_its_radius_is_solid_on_a_body_but_not_a_tube_fin():
     """A nose's or body tube's wall as thick as its radius is a solid part (OpenRocket's filled one: a solid
     section, read so; a motor in it fails its fit); a tube fin's is refused (it needs its bore)."""
     def read(text):
-        return design.from_dict(design.tomllib.loads(text), "d.toml")
+        return design.from_dict(tomllib.loads(text), "d.toml")
     assert read(variant("diameter = 24\n", "diameter = 24\nthickness = 12\n")).body[0].structure.thickness == 0.012
     assert read(variant("thickness = 0.5", "thickness = 12")).body[1].structure.thickness == 0.012
     tubes = ('[[tube_fins]]\ncount = 6\nlength = 50\ndiameter = 24\nthickness = {}\nposition = 220\n'
              'material = "cardboard"\n')
     assert read(GOOD + tubes.format(11)).tube_fins[0].inner_radius == pytest.approx(0.001)
-    with pytest.raises(design.InputError, match="thickness: is the whole of the tube's radius: a tube fin needs its "
+    with pytest.raises(InputError, match="thickness: is the whole of the tube's radius: a tube fin needs its "
                                                 "bore"):
         read(GOOD + tubes.format(12))
 
@@ -120,7 +125,7 @@ def test_a_site_altitude_in_km_keeps_its_limit(run_cli):
 
 def test_the_launch_tables_heights_take_km_and_no_part_does(write_design, run_cli):
     path = write_design(GOOD + '[launch]\nsite_altitude = "1.5 km"\n')
-    assert design.launch_conditions(path)["site_altitude"] == pytest.approx(1500.0)
+    assert launch_conditions(path)["site_altitude"] == pytest.approx(1500.0)
     code, _, err = run_cli("analyze", write_design(variant("span = 50", 'span = "0.05 km"'), name="span.toml"))
     assert code == 2 and "unknown length unit 'km'" in err
 

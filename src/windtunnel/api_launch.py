@@ -11,7 +11,7 @@ from .errors import InputError
 
 def own_conditions(rocket) -> dict:
     """The rocket's own launch conditions (SI), a direction or gusts of no wind refused as analyze refuses them."""
-    from .inputs.design import refuse_wind_dropped
+    from .inputs.design.launch import refuse_wind_dropped
     own = rocket.launch_conditions
     refuse_wind_dropped(own, rocket.source)
     return own

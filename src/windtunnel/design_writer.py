@@ -1,4 +1,4 @@
-"""``Rocket`` → an equivalent windtunnel design file (TOML) that ``inputs/design.py`` reads back.
+"""``Rocket`` → an equivalent windtunnel design file (TOML) that ``inputs/design/`` reads back.
 
 Written in millimetres and grams. Parts the design format has no table for (inner tubes, centering rings,
 bulkheads, shoulders, …) are already ``MassItem``s in the model and become ``[[mass]]`` items with their
@@ -188,7 +188,7 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
     from .moved_parts import within
     rocket = within(rocket, file)   # an override's parts each within its own ends, as a design file holds them
     out = _components(rocket.body, rocket.body[0].x0 if lower else 0.0, prefix + "component", file, pod=lower)
-    for o in fin_overlap.overlaps(rocket.fins):   # a design file reading them back refuses them (inputs/design.py)
+    for o in fin_overlap.overlaps(rocket.fins):   # a design file reading them back refuses them (inputs/design/)
         if o.whole:
             twice = rocket.fins[o.second]
             raise InputError(file, f"fins[{o.second}] '{twice.name}'", f"in the place of the fins '"

@@ -111,7 +111,7 @@ def _triangulate(points: np.ndarray) -> np.ndarray:
 def _root_on_surface(p: np.ndarray, fins: FinSet, radius, around: int) -> np.ndarray:
     """The planform with its root edge (y = 0) carried down into a surface that falls below the root's one radius.
 
-    A fin on a transition is modelled with its root at the body radius at mid-root (inputs/design.py), so over a
+    A fin on a transition is modelled with its root at the body radius at mid-root (inputs/design/fins.py), so over a
     tapering stretch the plate's root would stand off the surface. There the root follows the surface instead, sunk
     below it by the plate's corner clearance on the facets plus t/4, so the shells overlap (a watertight union) and
     the fin above the modelled root is unchanged. Where the surface is at or above that radius, nothing changes.

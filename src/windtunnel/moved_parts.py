@@ -2,7 +2,7 @@
 
 OpenRocket's CG override covering a component's subcomponents gives the whole subtree that CG; the .ork reader
 shifts the parts' CGs to match (inputs/ork/overrides._retarget), which may put one past its own ends (a fin set's
-CG behind the tail). A design file refuses a part's CG outside it (inputs/design.py ``_cg_within``, a [[mass]]
+CG behind the tail). A design file refuses a part's CG outside it (inputs/design/table.py ``_cg_within``, a [[mass]]
 behind the aft end), so the writer places the parts of each override anew, each within its own ends, with the
 same masses and the same first moment: the rocket's mass and CG, hence its margins, are unchanged.
 """

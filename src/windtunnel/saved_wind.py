@@ -31,7 +31,7 @@ def day_of(speed: float, turbulence: float, day: dict) -> tuple[str, dict]:
 def as_read(speed: float, turbulence: float) -> tuple[float, float]:
     """(m/s, intensity) of the saved wind as analyze reads its ``day_of`` text: 2.235 m/s for the pods' 2.2352."""
     from . import units
-    from .inputs.design import turbulence_fraction
+    from .inputs.design.launch import turbulence_fraction
     wind, day = day_of(speed, turbulence, {})
     typed = units.parse(wind, "speed", "m/s")
     return typed, turbulence_fraction(day["turbulence_text"], "", "--turbulence", typed)

@@ -118,7 +118,7 @@ def _exit_if_none_read(rows: list[dict]) -> None:
 def _say_bare_turbulence(paths: list[Path]) -> None:
     """Each design file's bare [launch] turbulence fraction, said as analyze says it (its gusts are in the
     launch_wind check); a file that cannot be read says so in its own row."""
-    from ..inputs.design import launch_turbulence_note
+    from ..inputs.design.launch import launch_turbulence_note
     for path in paths:
         try:
             note = launch_turbulence_note(path)

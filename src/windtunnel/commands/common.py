@@ -428,7 +428,7 @@ def with_motor(rocket, motor, delay):
     x_aft = old.x_aft if old else seat or rocket.length
     if x_aft < motor.length and part_alone(rocket):   # a nose cone alone shorter than its motor: not refused, its
         x_aft = motor.length                           # verdict says what it is (its motor not flown, nor fitted)
-    elif x_aft < motor.length:    # as a design file's [motor] is refused (inputs/design.py), before any mass check
+    elif x_aft < motor.length:    # as a design file's [motor] is refused (inputs/design/), before any mass check
         raise InputError("", "--motor", f"the {motor.length * 1000:g} mm motor reaches ahead of the nose tip")
     count = old.count if old else 1   # an .ork cluster: every tube of it takes the motor, as --motor N=… loads it
     rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor.clustered(count) if count > 1 else motor,

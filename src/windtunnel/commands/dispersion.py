@@ -216,7 +216,7 @@ def _design_wind_unit(path) -> str | None:
     """The unit the design file's [launch] wind is typed in ("mph" of "10 mph"; "" bare), None without one (or
     not a design file: an .ork's wind is stored in m/s)."""
     from .. import units
-    from ..inputs.design import read_toml_text
+    from ..inputs.design.toml_syntax import read_toml_text
     if path.suffix.lower() != ".toml":
         return None
     wind = read_toml_text(path, "design file")[1].get("launch", {}).get("wind")

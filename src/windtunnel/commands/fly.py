@@ -86,11 +86,11 @@ def _bearing(text: str | None) -> float | None:
 def _turbulence(text: str | None, wind: float | None, path=None) -> float | None:
     """--turbulence's intensity; ``wind``: --wind's (m/s; None: the design file's own, ``path``), the speed a
     gust speed given in its place is read over in the refusal."""
-    from ..inputs.design import turbulence_fraction
+    from ..inputs.design.launch import turbulence_fraction
     if text is None:
         return None
     if wind is None and path is not None and Path(path).suffix.lower() == ".toml" and Path(path).is_file():
-        from ..inputs.design import launch_conditions
+        from ..inputs.design.launch import launch_conditions
         try:
             wind = launch_conditions(path, wind_elsewhere=True).get("wind")
         except InputError:   # (the file's own slip is said where its table is read)
@@ -103,7 +103,7 @@ def bare_turbulence_said(text: str | None, value: float | None, path=None) -> No
     it reads so (0.3 meant as 0.3 % flies gusts 100× too strong); with no --turbulence, the design file's (``path``)
     own [launch] turbulence so read, said alike. After refuse_without_wind, which refuses gusts of no wind in one
     line of its own."""
-    from ..inputs.design import launch_turbulence_note, turbulence_note
+    from ..inputs.design.launch import launch_turbulence_note, turbulence_note
     note = turbulence_note(text, value, "--turbulence") if text is not None else launch_turbulence_note(path)
     if note:
         click.echo(f"windtunnel: warning: {note}", err=True)
@@ -172,7 +172,7 @@ def day_launch(path, rocket, rail: float | None, wind_text: str | None, site_tex
         refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"],
                             given["wind_height"] is not None, wind_profile is not None)
     bare_turbulence_said(turbulence_text, given["turbulence"], path)
-    from ..inputs.design import launch_tilt_note
+    from ..inputs.design.launch import launch_tilt_note
     if angle is None and (note := launch_tilt_note(path)):   # (a bare --angle's is said as it is read, Tilt)
         click.echo(f"windtunnel: warning: {note}", err=True)
     return launch
@@ -202,7 +202,7 @@ def _conditions(path, given: dict, wind_elsewhere: bool = True) -> dict:
     own --wind), a direction or gusts of the table's that no wind completes, the table's or --wind, are refused."""
     table = {}
     if path is not None and Path(path).suffix.lower() == ".toml" and Path(path).is_file():
-        from ..inputs.design import launch_conditions, wind_dropped
+        from ..inputs.design.launch import launch_conditions, wind_dropped
         table = launch_conditions(path, wind_elsewhere=True)
         merged = {**table, **{k: v for k, v in given.items() if v is not None}}
         dropped = None if wind_elsewhere else wind_dropped(merged)

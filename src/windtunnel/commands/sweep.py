@@ -37,7 +37,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
             max_margin, rail_text, wind_limit_text):
     """Analyse every variant of DESIGN (.toml) over the grid of the --vary fields; one table row each."""
     from .. import limits
-    from ..inputs.design import read_toml_text
+    from ..inputs.design.toml_syntax import read_toml_text
     from ..studies import engine, vary
     from ..studies.rows import columns
     from ..studies.sweep import CHUNK, FLOWN_CHUNK, SweepOptions, run_chunk
@@ -131,7 +131,7 @@ command.params += [p for p in analyze_command.command.params if p.name in SHARED
 def _say_bare_turbulence(varies, path: Path) -> None:
     """A bare turbulence below 1 read as a fraction, said as analyze says it: the varied values' (``--vary
     launch.turbulence=0.1,0.3``) where they replace the design's own, else the design's own [launch] one."""
-    from ..inputs.design import turbulence_fraction, turbulence_note
+    from ..inputs.design.launch import turbulence_fraction, turbulence_note
     from .fly import bare_turbulence_said
     varied = next((v for v in varies if v.path == "launch.turbulence"), None)
     if varied is None:
@@ -165,7 +165,7 @@ def _refuse_if_none_read(rows: list[dict]) -> None:
 
 def _design_wind(data: dict, design: str) -> float:
     """The design's own [launch] wind, m/s (0: still air)."""
-    from ..inputs.design import launch_table
+    from ..inputs.design.launch import launch_table
     return launch_table(data, design).get("wind", 0.0)
 
 

@@ -27,6 +27,12 @@ from ..model import MotorMount, Rocket
 from ..stacking import shifted, unlit_motor
 from .. import units
 from . import design
+from .design import assembly
+from .design.body import body_of
+from .design.file_units import _tables, in_metres_unsaid
+from .design.keys import FINISHES, FIN_SECTIONS, SECTION_SPELLINGS, TOP_KEYS
+from .design.table import _Table, _array
+from .design.toml_syntax import _read_toml
 from .variant_reader import changed_tables, read_again
 
 STAGE_KEYS = {"name", "component", "fins", "mass", "motor", "recovery", "lug", "tube_fins", "pod", "separation",
@@ -49,7 +55,7 @@ class Stage:
 
 def count(path: str | Path) -> int:
     """How many ``[[stage]]`` groups a design file has (0: a single-stage file)."""
-    stages = design._read_toml(Path(path), "design file").get("stage")
+    stages = _read_toml(Path(path), "design file").get("stage")
     return len(stages) if isinstance(stages, list) else 0
 
 
@@ -105,8 +111,8 @@ def read(data: dict, file: str, base: Path, known: Known | None = None) -> list[
     if stray:
         raise InputError(file, stray[0], "a staged design keeps its parts inside its [[stage]] groups "
                                          f"([[stage.{stray[0]}]] or [stage.{stray[0]}])")
-    table, _, _ = design._tables(data, file)
-    raw = design._array(data, "stage", file)
+    table, _, _ = _tables(data, file)
+    raw = _array(data, "stage", file)
     if not raw:
         raise InputError(file, "stage", "is empty: give one [[stage]] per stage, from the top")
     stages, body = [], []
@@ -127,10 +133,10 @@ def read(data: dict, file: str, base: Path, known: Known | None = None) -> list[
             continue
         t = table(st, f"stage {number}", STAGE_KEYS)
         x0 = body[-1].x1 if body else 0.0
-        segments = design.body_of(st, table, file, where, x0, lower=number > 1, metres=design.in_metres_unsaid(data))
+        segments = body_of(st, table, file, where, x0, lower=number > 1, metres=in_metres_unsaid(data))
         body += segments
         partial = Rocket(name="", body=tuple(body))
-        own = design.parts_sized(st, table, base, partial, file, where, top=data)
+        own = assembly.parts_sized(st, table, base, partial, file, where, top=data)
         for k, fins in enumerate(own["fins"]):
             if fins.x_root_le < x0 - 1e-9:
                 raise InputError(file, f"{where}fins[{k}].position", f"puts the fins ahead of stage {number}, "
@@ -153,7 +159,7 @@ def _read_again(found: tuple, inputs: tuple, data: dict, table, body: list, file
     fails or puts its fins ahead of the stage (``read`` then reads the stage whole, meeting its error there), or in
     a file read in metres for want of a unit (whose parts are checked against the whole stage's)."""
     old, stage = found
-    if old[1] is not inputs[1] or old[2:] != inputs[2:] or design.in_metres_unsaid(data):
+    if old[1] is not inputs[1] or old[2:] != inputs[2:] or in_metres_unsaid(data):
         return None
     changed = changed_tables(old[0], inputs[0])
     if changed is None:
@@ -236,16 +242,16 @@ def _no_shared_tube(stages: list[Stage], file: str, given: dict, unit: str) -> N
 
 
 def _common(data: dict, file: str) -> dict:
-    top = design._Table(data, "", file, design.TOP_KEYS, "m", "kg")
-    _, length_unit, mass_unit = design._tables(data, file)
-    return dict(finish=top.text("finish", choices=design.FINISHES),
-                fin_section=top.text("fin_section", choices=design.FIN_SECTIONS,
-                                     spellings=design.SECTION_SPELLINGS), source=file,
+    top = _Table(data, "", file, TOP_KEYS, "m", "kg")
+    _, length_unit, mass_unit = _tables(data, file)
+    return dict(finish=top.text("finish", choices=FINISHES),
+                fin_section=top.text("fin_section", choices=FIN_SECTIONS,
+                                     spellings=SECTION_SPELLINGS), source=file,
                 length_unit=length_unit, mass_unit=mass_unit, incomplete=design._incomplete(data, file))
 
 
 def _name(data: dict, file: str) -> str:
-    top = design._Table(data, "", file, design.TOP_KEYS, "m", "kg")
+    top = _Table(data, "", file, TOP_KEYS, "m", "kg")
     return top.text("name", Path(file).stem)   # (as from_dict: the file's own name where none is given)
 
 
@@ -329,7 +335,7 @@ def stages(path: str | Path):
     """Each stage by itself from the top (its fore end at 0), and their events, as ``inputs/ork/load.stages``
     gives them (for ``design_writer.to_toml_staged``)."""
     path = Path(path)
-    data = design._read_toml(path, "design file")
+    data = _read_toml(path, "design file")
     found = read(data, str(path), path.parent)
     name, common = _name(data, str(path)), _common(data, str(path))
     return ([_alone(s, k, len(found), name, common) for k, s in enumerate(found, 1)],
@@ -340,7 +346,7 @@ def stack(path: str | Path, motors: dict | None = None):
     """The staged flight's pieces, as ``inputs/ork/load.stack`` gives them: (phases, parts, events) with
     ``phases[k]`` stages 1…n−k, ``parts[k]`` stage n−k alone, ``events`` per stage from the top."""
     path = Path(path)
-    return stack_of(design._read_toml(path, "design file"), str(path), path.parent, motors)
+    return stack_of(_read_toml(path, "design file"), str(path), path.parent, motors)
 
 
 def stack_of(data: dict, file: str, base: Path, motors: dict | None = None):
@@ -389,7 +395,7 @@ def rocket_and_stack(data: dict, file: str, base: Path, known: Known | None = No
     and the stack, its upper configurations and its spent stages share the parts read, so what is kept on one
     of them (a rocket's ``kept``, a fin set's numbers) is found by every view of it. ``known``: a sweep chunk's
     readings so far (``Known``: the stages a variant leaves as they were, and their spent stages, shared)."""
-    design._Table(data, "", file, design.TOP_KEYS, "m", "kg")   # from_dict's first reading, its errors first
+    _Table(data, "", file, TOP_KEYS, "m", "kg")   # from_dict's first reading, its errors first
     stages, name, common = _read_all(data, file, base, None, known)
     whole = _together(stages, name, common, known)   # ``build``'s, in its order
     try:

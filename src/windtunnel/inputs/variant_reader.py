@@ -17,12 +17,17 @@ from pathlib import Path
 
 from ..model import Rocket
 from . import design, kept_parts
+from .design.file_units import _tables
+from .design.fins import _fins
+from .design.keys import FIN_KEYS, LUG_KEYS, MASS_KEYS
+from .design.mass_recovery_guides import _lug, _mass_item
+from .design.overlaps import overlaps
 
 # The tables read again alone, in ``from_dict``'s order: (key, the Rocket field, its reader, its keys, context)
 # (the very readers from_dict keeps their parts by, so either finds what the other read)
-_ALONE = (("fins", "fins", design._fins, design.FIN_KEYS, "body"),
-          ("mass", "masses", design._mass_item, design.MASS_KEYS, "length"),
-          ("lug", "lugs", design._lug, design.LUG_KEYS, "length"))
+_ALONE = (("fins", "fins", _fins, FIN_KEYS, "body"),
+          ("mass", "masses", _mass_item, MASS_KEYS, "length"),
+          ("lug", "lugs", _lug, LUG_KEYS, "length"))
 _KEYS = {key for key, *_ in _ALONE}
 
 
@@ -49,7 +54,7 @@ class Reader:
         changed = None if last is None else changed_tables(last.data, data)
         if changed is None:
             rocket = design.from_dict(data, self.file, base=self.base)
-            table, _, _ = design._tables(data, self.file)
+            table, _, _ = _tables(data, self.file)
             given = {f.name: getattr(rocket, f.name) for f in fields(Rocket) if f.init}   # dataclasses.replace's
             around = (design._incomplete(data, self.file), design._nose_alone(rocket.body, given))
             self._last = _Read(data, rocket, table, Rocket(name="", body=rocket.body), given, around)
@@ -93,5 +98,5 @@ def read_again(given: dict, data: dict, changed: dict, table, body: Rocket, file
             given[field] = tuple(parts)
     if "fins" not in changed or len(given["fins"]) < 2:   # (a lone fin set stands in no other's place, nor did)
         return given, None
-    return given, design.overlaps(given["fins"], given["tube_fins"], given["pods"], file, where, body.body,
+    return given, overlaps(given["fins"], given["tube_fins"], given["pods"], file, where, body.body,
                                   table({}, "units", set()).length_unit)

@@ -214,7 +214,7 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         rocket = load(path, **given)
         refuse_implausible(rocket, str(path), "units" in given)   # what analyze refuses is this row's error
         if path.suffix.lower() == ".toml":   # a design's own [launch] rail and site, as analyze
-            from ..inputs.design import launch_conditions
+            from ..inputs.design.launch import launch_conditions
             options = with_own_launch(options, launch_conditions(path))
         result = assess_file(path, rocket, options)   # a staged design's staged, as analyze's
         if path.suffix.lower() == ".ork":   # and, as analyze, in its saved simulation's wind too

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..inputs import design, design_stages
+from ..inputs.design.launch import launch_table
 from ..plausibility import refuse_implausible
 from .assess import Conditions, assess, staged_steps, vehicle_for, with_own_launch, with_upper_stages
 from .rows import analysis_row, failure, flight_row
@@ -130,7 +131,7 @@ def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = Tr
     out = _Variant(data)
     try:
         if read is None:
-            out.launch = design.launch_table(data, file)
+            out.launch = launch_table(data, file)
             out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
             out.rocket, out.stack = _rocket_of(data, file)
         else:
@@ -169,7 +170,7 @@ class _ChunkReader:
     def __call__(self, data: dict) -> tuple[dict, SweepOptions, tuple]:
         """(the variant's [launch] table in SI, its conditions, (its rocket, its stack)), as ``_build`` reads one
         alone."""
-        launch = design.launch_table(data, self.file)
+        launch = launch_table(data, self.file)
         key = repr(launch)   # the table in SI, by its literal (1 and 1.0 apart)
         if key not in self._options:
             self._options[key] = with_own_launch(self.conditions, launch)

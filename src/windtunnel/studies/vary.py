@@ -13,13 +13,16 @@ from dataclasses import dataclass
 
 from .. import limits, units
 from ..errors import InputError
-from ..inputs import design, design_stages
+from ..inputs import design_stages
+from ..inputs.design.keys import (ALSO_KIND, BARE_KIND, COMPONENT_KEYS, DEFAULT_KIND, FIN_KEYS, KIND_KEYS, LAUNCH_KEYS,
+                                  LUG_KEYS, MASS_KEYS, MOTOR_KEYS, POD_KEYS, RECOVERY_KEYS, TOP_KEYS, TUBE_FIN_KEYS,
+                                  kind_keys, nearest_key)
 
 # The keys each kind of table accepts (the design reader's own sets), for fields a file leaves at their default.
-TABLE_KEYS = {"": design.TOP_KEYS, "component": design.COMPONENT_KEYS, "fins": design.FIN_KEYS,
-              "mass": design.MASS_KEYS, "motor": design.MOTOR_KEYS, "recovery": design.RECOVERY_KEYS,
-              "lug": design.LUG_KEYS, "tube_fins": design.TUBE_FIN_KEYS, "pod": design.POD_KEYS,
-              "launch": design.LAUNCH_KEYS, "stage": design_stages.STAGE_KEYS}
+TABLE_KEYS = {"": TOP_KEYS, "component": COMPONENT_KEYS, "fins": FIN_KEYS,
+              "mass": MASS_KEYS, "motor": MOTOR_KEYS, "recovery": RECOVERY_KEYS,
+              "lug": LUG_KEYS, "tube_fins": TUBE_FIN_KEYS, "pod": POD_KEYS,
+              "launch": LAUNCH_KEYS, "stage": design_stages.STAGE_KEYS}
 # Tables whose every key is optional: a --vary into one the file leaves out writes it, as adding it by hand would.
 OPTIONAL_TABLES = {"launch"}
 # [launch] fields only a flight in a wind reads (a sweep's checks check the wind and the launcher's tilt, and fly in
@@ -91,8 +94,8 @@ def parse(spec: str, data: dict, file: str) -> Vary:
         values, numbers, unit = _list(text, spec, bare)
     if numbers is not None and steps[-1][0] in WHOLE_KEYS:
         values = _whole(spec, text, values, numbers, unit)
-    kind = design.BARE_KIND.get(steps[-1][0])
-    also = design.ALSO_KIND.get(steps[-1][0])   # a sweep's angle: "0 deg:40 deg:3", as the file takes it
+    kind = BARE_KIND.get(steps[-1][0])
+    also = ALSO_KIND.get(steps[-1][0])   # a sweep's angle: "0 deg:40 deg:3", as the file takes it
     if numbers is not None and unit and kind and _kind(unit) not in (kind, also):   # "20 kg:70 kg" for a span
         other = f", or as {'an' if also == 'angle' else 'a'} {also} in {', '.join(units.KINDS[also])}" if also else ""
         raise _error(spec, f"{steps[-1][0]} is {'an' if kind == 'angle' else 'a'} {kind}, and {unit} is not a unit "
@@ -198,7 +201,7 @@ def bare_unit(data: dict, key: str) -> str:
     """The unit the design reader reads a bare number of field ``key`` in (``design.BARE_KIND``): the file's
     own ``[units]`` for a length or a mass (metres and kilograms without a valid table, as the reader takes
     it), degrees, m/s; "" for a plain number (a count, a C_D)."""
-    kind = design.BARE_KIND.get(key)
+    kind = BARE_KIND.get(key)
     fixed = {"length": "m", "mass": "kg", "angle": "deg", "speed": "m/s"}
     if kind in ("length", "mass"):
         table = data.get("units")
@@ -216,7 +219,7 @@ def bare_note(v: Vary, data: dict) -> str | None:
     the table's column suffix alone is easily missed; None where a number carries its unit or has none."""
     if v.numbers is None or not v.unit or any(isinstance(x, str) for x in v.values):
         return None
-    kind, table = design.BARE_KIND.get(v.steps[-1][0]), data.get("units")
+    kind, table = BARE_KIND.get(v.steps[-1][0]), data.get("units")
     whose = "the file's " if kind in ("length", "mass") and isinstance(table, dict) and \
         isinstance(table.get(kind), str) else ""   # (no [units]: metres and kilograms, not the file's own)
     shown = [f"{n:g}" for n in v.numbers]
@@ -299,15 +302,15 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
         table, kind, where = value, key, here
     key = steps[-1][0]
     allowed = TABLE_KEYS.get(kind, set(table))
-    if kind in design.KIND_KEYS:   # a key of another kind of fin, component, … would be ignored by the reader
-        allowed = design.kind_keys(kind, allowed, table.get("kind", design.DEFAULT_KIND.get(kind)))
+    if kind in KIND_KEYS:   # a key of another kind of fin, component, … would be ignored by the reader
+        allowed = kind_keys(kind, allowed, table.get("kind", DEFAULT_KIND.get(kind)))
     if key not in table and key not in allowed:
-        other = design.KIND_KEYS.get(kind, {}).get(key)
+        other = KIND_KEYS.get(kind, {}).get(key)
         if other:   # a field of other kinds: the reader would refuse it in every variant
-            raise InputError(file, f"--vary {path}", f"{where} is {table.get('kind', design.DEFAULT_KIND.get(kind))}"
+            raise InputError(file, f"--vary {path}", f"{where} is {table.get('kind', DEFAULT_KIND.get(kind))}"
                              f": {key!r} applies only to {' and '.join(sorted(other))} (known: "
                              f"{', '.join(sorted(allowed))})")
-        near = design.nearest_key(key, allowed)   # a slip of a letter or of the words' order, as the reader says it
+        near = nearest_key(key, allowed)   # a slip of a letter or of the words' order, as the reader says it
         hint = f"did you mean {near!r}? " if near else ""
         raise InputError(file, f"--vary {path}", f"{where or 'the design'} has no field {key!r} "
                          f"({hint}known: {', '.join(sorted(allowed))})")

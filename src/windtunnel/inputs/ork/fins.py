@@ -15,7 +15,7 @@ FIN_TAGS = ("trapezoidfinset", "ellipticalfinset", "freeformfinset")
 CROSS_SECTION = {"square": 1.0, "rounded": 0.99, "airfoil": 0.85}
 # OpenRocket TrapezoidFinSet(): this(3, 0.05, 0.05, 0.025, 0.03): count, root, tip, sweep, height.
 TRAPEZOID_TIP, TRAPEZOID_SWEEP = 0.05, 0.025
-ELLIPSE_POINTS = 181     # as inputs/design.py, so an exported design file gives the identical planform
+ELLIPSE_POINTS = 181     # as inputs/design/fins.py, so an exported design file gives the identical planform
 
 
 def fin_set(m, el, frame: Frame, in_pod: bool = False) -> None:
@@ -174,7 +174,7 @@ def planform(m, el) -> tuple[str, np.ndarray]:
     if root <= 0 or span <= 0:
         raise m.error(el, "rootchord" if root <= 0 else "height", "must be > 0")
     if el.tag == "ellipticalfinset":
-        # As inputs/design.py: ellipse with the root chord as major axis.
+        # As inputs/design/fins.py: ellipse with the root chord as major axis.
         phi = np.linspace(0.0, math.pi, ELLIPSE_POINTS)
         pts = [(root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi]
         pts = [(0.0, 0.0)] + pts[1:-1] + [(root, 0.0)]

@@ -398,7 +398,7 @@ class Mapper(Reader):
         outside the rocket, ahead of its nose tip or behind its tail (``ends``: not at a stage's end another stage
         shares, nor in a pod): OpenRocket accepts a nose weight 145 mm ahead of the tip (OVERSTABLE and GO where
         inside the nose it was NO-GO), or a lug 100 mm behind the tail (taken as the rail's guide, 17.4 m/s at rail
-        exit for 16.0); a design file refuses either (inputs/design.py). A guide is held to its middle as a mass is
+        exit for 16.0); a design file refuses either (inputs/design/). A guide is held to its middle as a mass is
         to its CG: one mostly on the body is glued along most of its length and guides (a lug 0.4 mm past the tail,
         34.6 of its 35 mm on the body, is a rocket OpenRocket flies); read as it is, its overhang said."""
         if self.partial is None or not self.partial.body:
