@@ -15,7 +15,7 @@ scipy-free). Then every check is made:
   weight: warn below 5, fail at or below 1, NAR/Tripoli practice); below either, or below 5 over the whole
   burn, the departure flown in a steady crosswind at the wind limit (departure.py); a motor still burning at
   apogee;
-- motor fit and geometry (``plausibility.py``);
+- motor fit and geometry (the ``plausibility`` package);
 - the safety code it flies under (``safety_code.py``): a model rocket (NFPA 1122) or high power (NFPA 1127) and
   the certification level, from every motor it carries, their propellant and its lift-off mass;
 - recovery: descent rate (warn above 6 m/s, naming the parachute that gives 4.5 m/s), deployment speed,
