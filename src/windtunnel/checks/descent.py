@@ -251,16 +251,20 @@ def _descent(status: str, rate: float, message) -> Check:
         f"{landing_text(rate)} m/s", f"≤ {DESCENT_WARN:g} m/s", _read(message)))
 
 
-def _opening(a, name: str, v: float, said, advice: str | None, device=None) -> Check:
+def _opening(a, name: str, v: float, said, advice: str | None, device=None, unlit_stack: bool | None = None) -> Check:
     """A canopy opening at ``v`` m/s: pass up to DEPLOYMENT_SPEED_WARNING, then warn; no-go above OPENING_NO_GO
     for a high-power rocket (above), with ``advice``: how to slow it first (None: a sentence after says). Its
     limit is the rocket's, whatever the speed found (as descent_rate's): DEPLOYMENT_SPEED_WARNING, and for a
     high-power rocket the no-go beside it (it read "≤ 30 m/s" for one opening at 147 m/s, "≤ 25 m/s" for the
     same rocket at 4.5). ``said``: how it opens, the sentence's start (or what makes it when read). ``device``: the
-    Recovery that opens (None: not known, judged as a canopy), for ``opening_no_go``."""
+    Recovery that opens (None: not known, judged as a canopy), for ``opening_no_go``. ``unlit_stack``: whether the
+    flight judged is a stack's own, its upper motors unlit (None: whether ``a.rocket`` is such a stack); a staged
+    flight's stage, flying or spent, is not."""
     high = high_power(a.rocket, _lift_off_mass(a))
-    # (a stack's own opening, its upper motors unlit, is no flight: the staged flight's checks judge it, as before)
-    bound = OPENING_NO_GO if high else None if a.rocket.upper_motors else opening_no_go(high, device)
+    unlit = bool(a.rocket.upper_motors) if unlit_stack is None else unlit_stack
+    # (a stack's own opening, its upper motors unlit, is no flight: the staged flight's checks judge it, where a
+    # parachute opening past 50 m/s is the no-go it is on one stage: a sustainer's at 54.4 m/s read warn, GO)
+    bound = OPENING_NO_GO if high else None if unlit else opening_no_go(high, device)
     status = "fail" if bound is not None and v > bound else "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
 
     def texts() -> tuple[str, str, str]:

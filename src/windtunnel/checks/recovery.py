@@ -42,6 +42,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
     if rocket.motor is None or flight is None:
         return []
     meant, rocket = rocket, as_flown(rocket, flight)   # (a main alone pushed out by the charge: judged as flown)
+    unlit = bool(meant.upper_motors)   # the stack's own flight, not a staged one's last upper stage (_opening)
     out = []
     if flight.ejection is None:
         return [Check("deployment", "fail", "none", "before landing", None, None, "", _undeployed(rocket, flight))]
@@ -101,7 +102,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
         by = f" at the {_charged(rocket)[1]}'s own charge" if flight.charge_first else ""
         out.append(_opening(a, "deployment_speed", v,
                             lambda: f"{_first_opening(rocket, high)}{by} at {_opens(v)} m/s{air}", advice,
-                            rocket.drogue or rocket.recovery))
+                            rocket.drogue or rocket.recovery, unlit))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.
@@ -111,10 +112,10 @@ def _recovery(a, flight, rocket) -> list[Check]:
             advice = "a drogue" if free_fall else "a larger drogue"
         check = _opening(a, "main_opening", main.airspeed, f"The main opens at {main.altitude:.0f} m, falling at "
                          f"{_opens(main.airspeed)} m/s{air}" + (" after a free fall" if free_fall else ""), advice,
-                         rocket.recovery)
+                         rocket.recovery, unlit)
         if not free_fall and (drogue_high := drogue_cd_above_any(rocket.drogue, main.airspeed)) is not None:
             # judged at the highest cd a drogue of its kind has: one none has must not pass an opening none would
-            judged = _opening(a, "main_opening", drogue_high[1], "", advice, rocket.recovery).status
+            judged = _opening(a, "main_opening", drogue_high[1], "", advice, rocket.recovery, unlit).status
             check = replace(check, status=judged if judged == "fail" else "warn",
                             message=f"{check.message} {drogue_high[0]}")
         if check.status != "pass" and not free_fall and not high and \

@@ -369,8 +369,9 @@ def _spent_recovery(a, name: str, who: str, how, fast: float, air: str, part=Non
         landing = replace(landing, status=max(status, high[0], key=_WORSE.get),
                           message=high[1].replace("It lands", f"{who} lands under its own recovery", 1))
     device = part.recovery if part is not None else None
-    opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None, device)
+    # (a spent stage flies in the staged flight, not the stack's own: a parachute past 50 m/s is a no-go, README)
+    opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None, device, False)
     if _WORSE[opening.status] >= _WORSE[landing.status] and opening.status != "pass":
         return replace(opening, message=f"{opening.message} {landing.message.replace(who, 'It', 1)}")
-    also = _opening(a, name, fast, f"Its recovery opens at {_opens(fast)} m/s{air}", None, device).message
+    also = _opening(a, name, fast, f"Its recovery opens at {_opens(fast)} m/s{air}", None, device, False).message
     return replace(landing, message=f"{landing.message} {also}")

@@ -397,10 +397,10 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and first > 0:
             first = "drogue" if first_cds is not None and rocket.drogue is not None else "recovery"   # (dual deploy)
             warnings.append(f"{first} deploys at {deployment:.0f} m/s{through_air(flown_in)}: risk of a torn canopy "
-                            "or zippered tube" + _no_go_opening(deployment, rocket.drogue or rocket.recovery))
+                            "or zippered tube" + opening_no_go_mark(deployment, rocket.drogue or rocket.recovery))
         if main is not None and main.airspeed > DEPLOYMENT_SPEED_WARNING:
             warnings.append(f"the main opens at {main.airspeed:.0f} m/s{through_air(flown_in)}: risk of a torn "
-                            "canopy or zippered tube" + _no_go_opening(main.airspeed, rocket.recovery))
+                            "canopy or zippered tube" + opening_no_go_mark(main.airspeed, rocket.recovery))
     else:
         unfired = unfired_main(rocket, None, y[2], speed) if mode == "none" else None   # its altimeter still fires
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s"
@@ -473,7 +473,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   else None)
 
 
-def _no_go_opening(speed: float, device) -> str:
+def opening_no_go_mark(speed: float, device) -> str:
     """fly's mark on a parachute among ``device``'s (a Recovery) opening past DEPLOYMENT_SPEED_NO_GO, analyze's no-go
     for any rocket ("": none)."""
     canopy = device is not None and "parachute" in [device.kind] + [d.kind for d in device.together]

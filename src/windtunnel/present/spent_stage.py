@@ -60,7 +60,7 @@ def safety_notes(flight, how, part=None) -> list[str]:
     """The warnings about a spent stage that matter on the field (each without its name); ``part``: its Rocket
     (why its recovery never opens)."""
     from ..flight import spent
-    from ..flight.results import DEPLOYMENT_SPEED_WARNING, through_air
+    from ..flight.results import DEPLOYMENT_SPEED_WARNING, opening_no_go_mark, through_air
     if how.kind == spent.NOSE_FIRST:
         return [f"stable on its own with no recovery device: it can come down nose first at "
                 f"{how.landing_speed:.0f} m/s; give it a streamer or a parachute, or let it tumble"]
@@ -82,12 +82,15 @@ def safety_notes(flight, how, part=None) -> list[str]:
         # a cd above any device's of its kind, as analyze's spent_stage_K judges it
         notes.append(high[1][0].lower() + high[1][1:].rstrip(".") + (" (analyze: no-go)" if high[0] == "fail" else ""))
     if how.kind == spent.RECOVERY:
+        device = part.recovery if part is not None else None   # (a canopy past 50 m/s: analyze's spent_stage_K no-go)
         if flight.deployment_speed is not None and flight.deployment_speed > DEPLOYMENT_SPEED_WARNING:
             notes.append(f"its recovery deploys at {flight.deployment_speed:.0f} m/s{through_air(flight.wind)}: risk "
-                         "of a torn canopy or zippered tube")
+                         "of a torn canopy or zippered tube"
+                         + opening_no_go_mark(flight.deployment_speed, (part.drogue or device) if part else None))
         if flight.main_deployment is not None and flight.main_deployment.airspeed > DEPLOYMENT_SPEED_WARNING:
             notes.append(f"its main opens at {flight.main_deployment.airspeed:.0f} m/s{through_air(flight.wind)}: "
-                         "risk of a torn canopy or zippered tube")
+                         "risk of a torn canopy or zippered tube" + opening_no_go_mark(flight.main_deployment.airspeed,
+                                                                                        device))
     return notes
 
 
