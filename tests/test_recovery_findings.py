@@ -2,10 +2,12 @@
 no-go it is on a single stage; a streamer written wider than long is asked about where the swap flips the
 verdict."""
 import json
+import math
 
 import pytest
 
 from conftest import EXAMPLES, analyzed
+from test_ork_recovery import _edited, _streamer
 
 TWO_STAGE = EXAMPLES / "two_stage.toml"
 SUSTAINER_CHUTE = '[stage.recovery]\nkind = "parachute"\ndiameter = 300\ncd = 0.8\n'
@@ -52,3 +54,49 @@ def test_a_spent_booster_s_chute_opening_past_50_m_s_is_a_no_go(write_design, ru
     assert opens > 50 and check["value"] == pytest.approx(opens, rel=1e-6)
     assert check["status"] == "fail" and check["fail_limit"] == 50 and data["ready"] == "no-go", check
     assert "(analyze: no-go)" in run_cli("fly", path)[1]
+
+
+ALPHA_CHUTE = ('[recovery]\nkind = "parachute"\ndiameter = 300          # the canopy\'s nominal (flat, laid-out) '
+               'diameter\n')
+
+
+def _alpha_streamer(write_design, length: int, width: int, name: str):
+    """examples/alpha.toml under a streamer of ``length`` × ``width`` mm, no cd given (OpenRocket's estimate)."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert ALPHA_CHUTE in text
+    return write_design(text.replace(ALPHA_CHUTE, f'[recovery]\nkind = "streamer"\nlength = {length}\n'
+                                                  f'width = {width}\n').replace("cd = 0.8 ", "# cd = 0.8 "), name)
+
+
+def test_a_streamer_written_wider_than_long_is_asked_about(write_design, run_cli):
+    """Old: 50 mm long × 600 mm wide took the estimate's 0.4 cap, GO at 6.6 m/s, where the 600 × 50 mm strip it
+    describes (0.079) is NO-GO at 14.8: now the swap is asked, ready incomplete, both landings said (hand:
+    sqrt(2 m g / (ρ C_D L W)) at each C_D, the same area)."""
+    wide = _alpha_streamer(write_design, 50, 600, "wide.toml")
+    right = _alpha_streamer(write_design, 600, 50, "right.toml")
+    _, meant = analyzed(run_cli, right)
+    assert meant["descent_rate"]["status"] == "fail"
+    data, checks = analyzed(run_cli, wide)
+    check = checks["descent_rate"]
+    v = check["value"] * math.sqrt(0.4 / 0.034 / (0.092 / 0.105) / (1.6 / 0.6))   # the estimate at 0.6 m, by hand
+    assert v == pytest.approx(meant["descent_rate"]["value"], rel=0.01)
+    assert data["ready"] == "incomplete" and check["status"] == "warn" and check.get("undecided"), check
+    assert "are the two swapped?" in check["message"]
+    assert f"{meant['descent_rate']['value']:.1f} m/s" in check["message"]
+    assert "are the two swapped?" in run_cli("fly", wide)[1]
+
+
+def test_an_ork_streamer_wider_than_long_is_asked_about_and_a_given_cd_is_not(tmp_path, run_cli):
+    """The same in an .ork with its cd auto (OpenRocket's estimate); with a cd typed in, the swap changes nothing
+    (C_D·L·W is the same either way) and nothing is asked."""
+    def turned(cd):
+        def edit(root):
+            _streamer(cd)(root)
+            strip = next(root.iter("streamer"))
+            strip.find("striplength").text, strip.find("stripwidth").text = "0.05", "0.6"
+        return edit
+    _, checks = analyzed(run_cli, _edited(tmp_path, turned("auto"), "auto.ork"))
+    assert checks["descent_rate"].get("undecided") and "are the two swapped?" in checks["descent_rate"]["message"]
+    _, checks = analyzed(run_cli, _edited(tmp_path, turned("0.3"), "typed.ork"))
+    assert "swapped" not in checks["descent_rate"]["message"]
+

@@ -740,6 +740,9 @@ class Recovery:
     # How ``cd`` was had where the file gives none, as the descent says it ("OpenRocket's estimate …"); "": given
     # (or a parachute's usual 0.8).
     cd_said: str = ""
+    # A streamer's fabric, kg/m², where its ``cd`` is OpenRocket's estimate for it (flight.recovery.streamer_cd, which
+    # the length and it decide); 0: its cd given, or a parachute.
+    material: float = 0.0
 
 
 @dataclass(frozen=True)

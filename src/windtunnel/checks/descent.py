@@ -238,6 +238,27 @@ def cd_said(rec) -> str:
     return " ".join(f"Its {d.kind}'s C_D {d.cd:.3g} is {d.cd_said}." for d in (rec, *rec.together) if d.cd_said)
 
 
+def turned_streamer(rocket, rate: float) -> tuple[str, str] | None:
+    """(the status, the sentence) of the streamer ``rocket`` lands under at ``rate`` m/s read with its length and
+    width the other way round, where it is written wider than long and its C_D is OpenRocket's estimate, which the
+    length alone decides (Streamer.getComponentCD: the shorter the strip, the higher, up to 0.4): one written 50 mm
+    long and 600 mm wide took the 0.4 cap and landed the Alpha at 6.6 m/s, the 600 × 50 mm strip it describes
+    (0.079) at 14.8. A streamer is a long strip, so the swap is asked, the status being the turned reading's
+    landing's (descent_rate's limits). v ∝ 1/√(C_D·S) at one weight (memo eq. 26). None: no such streamer."""
+    from ..units import to
+    rec = rocket.recovery
+    if rec is None or rec.kind != "streamer" or rec.width <= rec.length or not rec.material:
+        return None
+    turned = replace(rec, length=rec.width, width=rec.length, cd=streamer_cd(rec.width, rec.material))
+    v = rate * math.sqrt(recovery_cds(rocket) / recovery_cds(replace(rocket, recovery=turned)))
+    u = rocket.length_unit
+    status = "fail" if v > DESCENT_FAIL else "warn"
+    hard = f", more than twice the {DESCENT_WARN:g} m/s that damages a model" if status == "fail" else ""
+    return status, (f"Its streamer is written {to(rec.width, u):.4g} {u} wide and {to(rec.length, u):.4g} {u} long, "
+                    f"but a streamer is a long strip: are the two swapped? Read as {to(rec.width, u):.4g} {u} long, "
+                    f"OpenRocket's estimate for it, {turned.cd:.3g}, lands it at {landing_text(v)} m/s{hard}.")
+
+
 def landing_text(rate: float) -> str:
     """A descent rate beside the nearest of the limits it is judged by (6.0008 m/s is no "6.0 m/s" beside "≤ 6"):
     the rocket's, and a spent stage's in analyze and fly."""

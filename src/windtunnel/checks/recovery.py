@@ -11,7 +11,8 @@ from ..sentences import capitalised
 from .check import Check, _sentence
 from .safety import _lift_off_mass, high_power
 from .descent import (DESCENT_FAIL, DESCENT_GOAL, DESCENT_WARN, _descent, _devices, _opening, _opens, _sinking_speed,
-                      cd_above_any, cd_said, drogue_cd_above_any, hard_landing, landing_text, opening_height)
+                      cd_above_any, cd_said, drogue_cd_above_any, hard_landing, landing_text, opening_height,
+                      turned_streamer)
 from .sizes import _drogue_slip, _goal_parachute, _size_slip, _thin_air, size_check
 from .ejection import EJECTION_SLACK, _booster, _charged, _ejection_words, _ideal, _off, delay_not_made, live_charge
 
@@ -87,6 +88,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
                             lambda: f"It lands at {landing_text(rate)} m/s under {_devices(rocket.recovery)}."))
     if (said := cd_said(rocket.recovery)) and out[-1].name == "descent_rate":
         out[-1] = replace(out[-1], message=f"{out[-1].message} {said}")
+    if out[-1].name == "descent_rate" and (turned := turned_streamer(rocket, rate)) is not None:
+        out[-1] = _turned(out[-1], *turned)
     if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
         return out
     # A drogue-less dual deploy falls free to its main; one set above the first event opens there at once
@@ -199,6 +202,17 @@ def _first_opening(rocket, high) -> str:
     return capitalised(devices) + (" deploy" if devices.startswith("its ") else " deploys")
 
 
+def _turned(check: Check, status: str, said: str) -> Check:
+    """descent_rate with ``turned_streamer``'s question: a no-go as written stays one; where only the turned
+    reading is, ready is incomplete (``undecided``), that warning first on the ready line; else a warning."""
+    if check.status == "fail":
+        return replace(check, message=f"{check.message} {said}")
+    if status == "fail":
+        return replace(check, status="warn", undecided=True,
+                       message=f"One reading of the design is GO, the other NO-GO: {check.message} {said}")
+    return replace(check, status="warn", message=f"{check.message} {said}")
+
+
 def recovery_sayings(rocket, flight, high: bool, event: str | None = None, site: dict | None = None) -> list[str]:
     """``fly``'s words for analyze's recovery findings of ``flight`` that warn or fail: a recovery deployed too low
     (opening_height), a motor's charge before an apogee deployment (motor_charge, where no charge is flown;
@@ -215,6 +229,8 @@ def recovery_sayings(rocket, flight, high: bool, event: str | None = None, site:
         from ..mass import launch_and_burnout
         sized = size_check(rocket, flight, low, site, launch_and_burnout(rocket)[1].mass)
     landing = [as_fly_says(sized)] if sized else [hard] if (hard := hard_landing(rocket, flight)) else []
+    if flight.ejection is not None and (turned := turned_streamer(rocket, flight.descent_rate)) is not None:
+        landing.append(turned[1] + (" (analyze: incomplete)" if turned[0] == "fail" else ""))
     # a C_D the file did not give, as descent_rate says it (an .ork's estimate is said on loading, a warning)
     assumed = cd_said(rocket.recovery) if flight.ejection is not None and not rocket.source.lower().endswith(
         ".ork") else ""

@@ -116,7 +116,8 @@ def _recovery(t: _Table) -> Recovery:
     estimate = streamer_cd(length, STREAMER_MATERIAL)
     said = "" if cd is not None else (f"assumed (none given): OpenRocket's estimate for a {length:g} m strip of "
                                       "ripstop nylon (its default material); give its cd")
-    return Recovery(kind=kind, length=length, width=width, **when, cd=estimate if cd is None else cd, cd_said=said)
+    return Recovery(kind=kind, length=length, width=width, **when, cd=estimate if cd is None else cd, cd_said=said,
+                    material=STREAMER_MATERIAL if cd is None else 0.0)
 
 
 def _guide_on_body(t: _Table, what: str, x: float, length: float, rocket_length: float) -> None:

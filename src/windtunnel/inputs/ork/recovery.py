@@ -70,7 +70,7 @@ def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list,
         rec = Recovery(kind="streamer", length=length, width=width, cd=given or streamer_cd(length, density))
         if given is None:   # OpenRocket flies its own estimate, not a fixed default: so is it flown here
             rec = replace(rec, cd_said=f"OpenRocket's estimate for its {length:g} m length and {1000 * density:g} "
-                                       f"g/m² {material or 'material'}")
+                                       f"g/m² {material or 'material'}", material=density)
             m.say(f"{name}: its cd is auto: flown at {rec.cd:.3f}, {rec.cd_said} (Streamer.getComponentCD)")
     # The flight configuration's own <deploymentconfiguration>, else the device's defaults (OpenRocket
     # DeploymentConfiguration: ejection, apogee, altitude, lowerstageseparation, never).
