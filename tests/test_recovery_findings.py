@@ -100,3 +100,16 @@ def test_an_ork_streamer_wider_than_long_is_asked_about_and_a_given_cd_is_not(tm
     _, checks = analyzed(run_cli, _edited(tmp_path, turned("0.3"), "typed.ork"))
     assert "swapped" not in checks["descent_rate"]["message"]
 
+
+def test_a_delay_longer_than_the_flight_is_said_as_the_cause(run_cli):
+    """Old: "Nothing deploys before landing: it hits the ground at 58 m/s." and nothing more. The big Von Kármán
+    on an F10-8 in 4 m/s lands before its charge (burnout + 8 s): that is said, with the ideal and offered delays."""
+    args = (EXAMPLES / "big_vonkarman.toml", "--motor", "F10-8", "--wind", "4 m/s")
+    flight = json.loads(run_cli("fly", *args, "--json")[1])["flight"]
+    fires, lands = flight["burnout"]["time"] + 8, flight["landing"]["time"]
+    assert fires > lands and flight["ejection"] is None
+    data, checks = analyzed(run_cli, *args)
+    message = checks["deployment"]["message"]
+    assert data["ready"] == "no-go" and checks["deployment"]["status"] == "fail"
+    assert f"Its 8 s delay fires the F10-8's charge at {fires:.2f} s, after it lands at {lands:.2f} s" in message
+    assert f"best offered {flight['best_delay']:g} s" in message

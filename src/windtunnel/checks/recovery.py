@@ -173,10 +173,26 @@ def _undeployed(rocket, flight) -> str:
     why = f" {_sentence(plugged_fix(rocket))}" if plugged else ""
     main = unfired_main(rocket, flight.ejection, flight.z, flight.speed) if plugged else None
     if main is None:
-        return f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.{why}"
+        return (f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s."
+                f"{why or _charge_too_late(rocket, flight)}")
     return (f"The drogue never deploys: the rocket falls unslowed and the altimeter fires the main at {main[0]:.0f} m "
             f"at about {main[1]:.0f} m/s: risk of a torn canopy or zippered tube (a canopy opening above "
             f"{DEPLOYMENT_SPEED_WARNING:g} m/s).{why}")
+
+
+def _charge_too_late(rocket, flight) -> str:
+    """" Its 8 s delay fires the F10-8's charge at 15.05 s, after it lands at 14.68 s: …" where the motor's delay
+    outlasts the flight (burnout + delay after the landing), with the offered delay nearest the ideal; "" else."""
+    if flight.delay is None or flight.burnout is None or flight.landing is None:
+        return ""
+    fires = flight.burnout.time + flight.delay
+    if fires <= flight.landing.time:   # (it fired, and its device's own deployment delay outlasted the fall)
+        return ""
+    best = (f": a shorter delay ejects nearer apogee ({_ideal(rocket, flight)})" if flight.best_delay is not None
+            and flight.best_delay < flight.delay else "")
+    motor = f"{_charged(rocket)[0]}-{flight.delay:g}"
+    return (f" Its {flight.delay:g} s delay fires the {motor}'s charge at {fires:.2f} s, after it lands at "
+            f"{flight.landing.time:.2f} s{best}.")
 
 
 def _descent_without_main(rocket, rate: float) -> Check:
