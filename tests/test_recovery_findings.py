@@ -113,3 +113,19 @@ def test_a_delay_longer_than_the_flight_is_said_as_the_cause(run_cli):
     assert data["ready"] == "no-go" and checks["deployment"]["status"] == "fail"
     assert f"Its 8 s delay fires the F10-8's charge at {fires:.2f} s, after it lands at {lands:.2f} s" in message
     assert f"best offered {flight['best_delay']:g} s" in message
+
+
+def test_no_negative_ideal_delay_is_printed_beside_a_long_deployment_delay(write_design, run_cli):
+    """Old: "(ideal delay -2.5 s, best offered 3 s)": the Alpha's chute opening 8 s after the charge, 2.5 s more
+    than the coast from burnout to apogee, so even a 0 s delay opens it 2.5 s after apogee; that is said now, in
+    analyze, fly's table and its warning."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert ALPHA_CHUTE in text
+    path = write_design(text.replace(ALPHA_CHUTE, ALPHA_CHUTE + "deploy_delay = 8\n"), "late.toml")
+    ideal = json.loads(run_cli("fly", path, "--json")[1])["flight"]["ideal_delay"]
+    assert ideal < 0
+    _, checks = analyzed(run_cli, path)
+    said = f"no delay is ideal: even a 0 s one opens it {-ideal:.1f} s after apogee"
+    assert said in checks["ejection_delay"]["message"] and "ideal delay -" not in checks["ejection_delay"]["message"]
+    out = run_cli("fly", path)[1]
+    assert f"{-ideal:.2f} s after apogee" in out and "ideal -" not in out and "ideal delay -" not in out

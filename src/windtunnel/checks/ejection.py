@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..sided import sided
-from ..flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event, main_alone,
-                               numeric_delays)
+from ..flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event, ideal_said,
+                               main_alone, numeric_delays)
 from ..flight.results import through_air
 from ..inputs.delays import PLUGGED, delays_origin, delays_text
 from ..sentences import article as _article
@@ -21,7 +21,7 @@ def _ideal(rocket, flight) -> str:
     """The delay that ejects at apogee, and the nearest the motor is offered with, as the ejection_delay check says."""
     if flight.burnout is None:   # its apogee before its burnout: no delay after it is ideal (the burnout check)
         return "no delay is ideal: its motor still burns at apogee"
-    return f"ideal delay {flight.ideal_delay:.1f} s" + (
+    return ideal_said(flight.ideal_delay) + (
         f", best offered {best_said(rocket.motor.motor, flight.best_delay)}" if flight.best_delay is not None else "")
 
 

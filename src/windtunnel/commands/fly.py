@@ -861,7 +861,7 @@ def over_ground(row, flight, event) -> None:
 
 def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | None = None) -> str:
     from ..departure import no_burnout_said
-    from ..flight.ejection import best_said, charge_event, first_delay, main_set_above
+    from ..flight.ejection import best_said, charge_event, first_delay, ideal_said, main_set_above
     from ..flight.memo import still_climbing
     from ..flight.vehicle import rail_short, rail_unguided
     from ..inputs.delays import motor_delays_text
@@ -980,9 +980,10 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     if f.burnout is None:   # its apogee before its burnout: no delay after it is ideal (analyze's ejection_delay)
         row("best delay", "no delay is ideal: its motor still burns at apogee")
     else:
-        row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s" + (   # the motor's delay, its device's after it
+        ideal = f"ideal {f.ideal_delay:.2f} s" if f.ideal_delay >= 0 else ideal_said(f.ideal_delay, 2)
+        row("best delay", f"{best} ({ideal}" + (   # the motor's delay, its device's after it
             f": with the device's {after:g} s deployment delay, it deploys at apogee)" if after > 0 and
-            f.delay is not None else ")"))
+            f.delay is not None and f.ideal_delay >= 0 else ")"))
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
     if f.ejection is not None:
         terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else \

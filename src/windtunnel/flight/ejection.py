@@ -45,6 +45,15 @@ def flyable_delay(rocket: Rocket, ideal: float) -> float | None:
     return min(offered, key=lambda d: abs(d - ideal)) if offered else None
 
 
+def ideal_said(ideal: float, digits: int = 1) -> str:
+    """"ideal delay 5.5 s", the motor delay that opens the device at apogee; where even a 0 s delay opens it after
+    apogee (a device's deployment delay longer than the coast from burnout: 8 s after a 5.7 s coast gave "ideal
+    delay -2.3 s"), no delay is: said so, with how late the shortest opens."""
+    if ideal >= 0:
+        return f"ideal delay {ideal:.{digits}f} s"
+    return f"no delay is ideal: even a 0 s one opens it {-ideal:.{digits}f} s after apogee"
+
+
 def best_said(motor, best: float) -> str:
     """"10 s", or of an adjustable delay drilled down to it "11 s, drilled from 14 s"."""
     drilled = motor.adjustable is not None and best < motor.adjustable

@@ -14,8 +14,8 @@ from ..errors import TooFast
 from ..sided import sided
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
-from .ejection import (best_said, charged_main, flyable_delay, main_alone, main_never_opens, main_set_above,
-                       unfired_main)
+from .ejection import (best_said, charged_main, flyable_delay, ideal_said, main_alone, main_never_opens,
+                       main_set_above, unfired_main)
 from .max_mach import FlightPoint, edge_bound_line, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
@@ -391,7 +391,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         error = ejection.time - coast_apogee.time
         if abs(error) > 1.0 and mode != "charge":   # (a live charge's: checks.live_charge says it)
             when = "before" if error < 0 else "after"
-            warnings.append(f"ejection {abs(error):.1f} s {when} apogee (ideal delay {ideal:.1f} s"
+            warnings.append(f"ejection {abs(error):.1f} s {when} apogee ({ideal_said(ideal)}"
                             + (f", best offered {best_said(rocket.motor.motor, best)})" if best is not None else ")"))
         first = cds if first_cds is None else first_cds
         if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and first > 0:

@@ -12,6 +12,7 @@ import numpy as np
 
 from .. import stability
 from ..aero.lateral import turns_with_roll
+from ..flight.ejection import ideal_said
 from ..analysis import NOT_ASSESSED, Analysis, assessed
 from ..errors import printable
 from ..sentences import capitalised
@@ -444,8 +445,8 @@ def _flight_facts(a: Analysis) -> list[str]:
             # (early, it cuts the climb: the apogee above is the one it rises to under its device, the one it is
             # timed to is the coast's)
             when = "before the apogee it would coast to" if err < 0 else "after apogee"
-            text += (f"; ejection {abs(err):.1f} s {when} (ideal delay "
-                     f"{f['ideal_delay']:.1f} s), deploys at {f['deployment_speed']:.1f} m/s"
+            text += (f"; ejection {abs(err):.1f} s {when} ({ideal_said(f['ideal_delay'])}), deploys at "
+                     f"{f['deployment_speed']:.1f} m/s"
                      f"{' through the air' if f.get('wind_speed') else ''}; descent "
                      f"{f['descent_rate']:.1f} m/s")
             if f.get("main_deployment_altitude") is not None:   # dual deploy
