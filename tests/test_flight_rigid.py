@@ -133,6 +133,37 @@ def test_the_moment_model_oscillates_at_the_predicted_frequency_and_damping():
     assert decrement / math.sqrt(4 * math.pi**2 + decrement**2) == pytest.approx(st.damping_ratio, rel=0.03)
 
 
+def test_the_restoring_moment_in_the_burn_is_about_the_cg_of_that_instant():
+    """In the burn the arm is x_cp − x_cg(t), the CG of the structure and the part-burnt motor, not the dry CG: at a
+    set state (no rotation, 50 m/s, axis 0.2° off the airspeed) ω̇ = qA CNα (x_cp − x_cg(t)) α / I(t), by hand
+    from the structure's mass, CG and inertia and the C6 .eng's points (propellant burnt in proportion to impulse, motor
+    a solid cylinder at mid-length; Barrowman 1967 for CNα and x_cp). RocketPy 1.13 gets this wrong (its issue
+    #1186: the dry-CM-to-CG shift taken with the wrong sign): 1.8x too stiff here."""
+    rocket = load(ALPHA)
+    v = Vehicle(rocket, drag_mod.build(rocket), Atmosphere(), structure_mass(rocket))
+    body = RigidBody(rocket, v, Wind())
+    motor, structure = rocket.motor.motor, mass.combine(mass.structure_parts(rocket))
+    t, speed, alpha = 0.15, 50.0, math.radians(0.2)   # t: the C6's spike, 7 % of its propellant burnt
+    times, thrust = np.array(motor.time), np.array(motor.thrust)
+    upto = times <= t
+    impulse_t = np.trapezoid(np.append(thrust[upto], np.interp(t, times, thrust)), np.append(times[upto], t))
+    m_motor = motor.total_mass - motor.propellant_mass * impulse_t / np.trapezoid(thrust, times)
+    x_motor = rocket.motor.x_aft - motor.length / 2
+    m = structure.mass + m_motor
+    cg = (structure.mass * structure.cg + m_motor * x_motor) / m
+    inertia = (structure.inertia + structure.mass * (structure.cg - cg) ** 2
+               + m_motor * ((motor.diameter / 2) ** 2 / 4 + motor.length ** 2 / 12 + (x_motor - cg) ** 2))
+    rho, sound = 1.225, 340.294                       # USSA76 at sea level
+    aero = barrowman(rocket, speed / sound)
+    hand = 0.5 * rho * speed**2 * rocket.reference_area * aero.cn_alpha * (aero.cp - cg) * alpha / inertia
+    state = [0.0, 0.0, 0.0, 0.0, 0.0, speed, math.sin(alpha), 0.0, math.cos(alpha), 0.0, 0.0, 0.0]
+    wx, wy, wz = body.free(t, state)[9:]
+    assert math.hypot(wx, wy, wz) == pytest.approx(hand, rel=3e-3)   # the dry CG's arm: 1.4x, RocketPy's 1.8x
+    assert wy < 0                                       # turning the nose (tipped towards +x) back onto the airspeed
+    dry = body.mass_properties(v.burn_time)[1]
+    assert cg - dry > 0.01                              # the case tells the arms apart: 16 mm of a 40 mm arm
+
+
 def test_an_unstable_rocket_tumbles_and_the_flight_says_so():
     rocket = load(EXAMPLES / "unstable.toml")
     f = fly(rocket, Launch(wind=Wind(3.0, 270.0)), method="rigid")
