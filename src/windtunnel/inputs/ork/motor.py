@@ -72,11 +72,13 @@ def read_delay(text: str | None) -> tuple[float | None, bool, str]:
     """(delay in s or None, plugged, the text if unreadable else "") of a <delay>. OpenRocket writes a plugged
     motor's as "none" (RockSim's 100 s and more mean the same: no charge); one it reads as NaN ("NaN" too, or
     text that is no number) it ignores, "Motor delay not specified, assuming no ejection charge" (MotorHandler.
-    getDelay: Motor.PLUGGED_DELAY, +Infinity, as "Infinity" is). None given: no delay, which the flight picks."""
+    getDelay: Motor.PLUGGED_DELAY, +Infinity, as "Infinity" is); so is one not written, or written empty (its delay
+    stays NaN): plugged too, not the best delay a design file's motor without one is flown with."""
     raw = (text or "").strip()
     value = _java_double(raw)
     unreadable = raw if raw and raw.lower() != "none" and math.isnan(value) else ""
-    plugged = raw.lower() == "none" or bool(unreadable) or value >= PLUGGED_SECONDS
+    # none written (or empty): MotorHandler's delay stays NaN, "Motor delay not specified, assuming no ejection charge"
+    plugged = raw.lower() in ("none", "") or bool(unreadable) or value >= PLUGGED_SECONDS
     return (None if plugged or not math.isfinite(value) else value), plugged, unreadable
 
 
@@ -186,6 +188,10 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
         m.say(f"{mount_name}: its motor's <delay> {unreadable!r} is no number of seconds: flown plugged (no ejection "
               "charge), as OpenRocket reads it (\"Illegal motor delay specified\", \"assuming no ejection charge\");"
               " give the delay in the file, or fly --delay")
+    elif not (chosen.findtext("delay") or "").strip():   # (a script's or a converter's file: OpenRocket writes one)
+        m.say(f"{mount_name}: its motor has no <delay>: flown plugged (no ejection charge), as OpenRocket reads it "
+              "(\"Motor delay not specified, assuming no ejection charge\"); give the delay in the file, or the motor "
+              f"with its delay by --motor (\"{designation or 'C6'}-5\" for a 5 s delay)")
     if delay is None and not plugged and (chosen.findtext("delay") or "").strip() or (delay or 0.0) < 0:
         # (OpenRocket fires a negative one at burnout; -Infinity read as no delay picked the C6's 5 s, GO)
         raise InputError(m.file, f"motor in '{mount_name}'.delay", f"{(chosen.findtext('delay') or '').strip()} s: "

@@ -80,8 +80,14 @@ def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list,
     if event == "apogee":
         rec = replace(rec, deploy="apogee")
     elif event == "altitude":   # a main opening on the way down (dual deploy), metres above the site
-        altitude = limits.check("deploy_altitude", m.number(source, "deployaltitude", 0.0), m.file,
-                                f"{name}.deployaltitude")
+        # a configuration's own entry starts from the device's (DeploymentConfigurationHandler clones it), which
+        # starts at DeploymentConfiguration's 200 m: a file with none was refused "0 m is outside 30–20000 m"
+        altitude = m.number(source, "deployaltitude", m.number(el, "deployaltitude", None))
+        if altitude is None:
+            m.say(f"{name}: it opens at an altitude, but no <deployaltitude> is in the file; OpenRocket's default "
+                  "200 m used (DeploymentConfiguration's)")
+            altitude = 200.0
+        altitude = limits.check("deploy_altitude", altitude, m.file, f"{name}.deployaltitude")
         rec = replace(rec, deploy="altitude", deploy_altitude=altitude)
     # OpenRocket DeploymentConfiguration's deployDelay: the seconds from the event to the opening
     rec = replace(rec, deploy_delay=limits.check("deploy_delay", m.number(source, "deploydelay", 0.0), m.file,

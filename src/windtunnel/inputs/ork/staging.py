@@ -4,7 +4,7 @@ A stage's ``<separationconfiguration configid=…>`` (else its own ``<separation
 says when it drops off the stage above it (OpenRocket StageSeparationConfiguration: burnout, ejection,
 upperignition, launch, never); a motor mount's ``<ignitionconfiguration configid=…>`` (else its
 ``<ignitionevent>``/``<ignitiondelay>``) when its motor lights (OpenRocket IgnitionEvent: automatic, launch,
-ejection, burnout, never). Delays are seconds after the event.
+ejection (1.x) or ejectioncharge (15.03+), burnout, never). Delays are seconds after the event.
 """
 from __future__ import annotations
 
@@ -39,6 +39,12 @@ def stage_events_of(stage_el, config: str | None, file: str = "") -> tuple[str, 
                   file)
 
 
+# OpenRocket 15.03+ saves IgnitionEvent.EJECTION_CHARGE ("First ejection charge of previous stage") as its name in
+# lower case without underscores (MotorMountSaver), "ejectioncharge"; OpenRocket 1.x's MotorMount.IgnitionEvent.EJECTION
+# as "ejection". One event: read as one (the 24.12 two-stage example so set was refused as "not flown").
+IGNITION_SPELLINGS = {"ejectioncharge": "ejection"}
+
+
 def stage_events(root, config: str | None, file: str = "") -> list[dict]:
     """Per stage from the nose: name, separation (event, delay) and its motor's ignition (event, delay)
     in flight configuration ``config`` (None: each element's defaults)."""
@@ -51,6 +57,8 @@ def stage_events(root, config: str | None, file: str = "") -> list[dict]:
         tube = next((c for c in st.iter() if mount is not None and c.find("motormount") is mount), None)
         ignition = _event(mount, "ignitionconfiguration", "ignitionevent", "ignitiondelay", config, "automatic",
                           file, tube.findtext("name") if tube is not None else None) if mount is not None else None
+        if ignition is not None:
+            ignition = (IGNITION_SPELLINGS.get(ignition[0], ignition[0]), ignition[1])
         out.append({"name": (st.findtext("name") or "?").strip(),
                     "separation": stage_events_of(st, config, file),
                     "ignition": ignition})
