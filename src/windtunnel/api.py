@@ -264,10 +264,11 @@ def assess(design, launch=None, cg: float | None = None, mach: float = 0.3, min_
     if isinstance(design, Rocket):
         assessed = assess(design, conditions)
     else:
-        from .studies.assess import assess_file, with_saved_wind
+        from .studies.assess import assess_file, with_saved_rod, with_saved_wind
         assessed = assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze
         if launch is None and Path(design).suffix.lower() == ".ork":   # no wind stated: its saved run's too
             assessed = with_saved_wind(Path(design), rocket, assessed, conditions)
+            assessed = with_saved_rod(Path(design), rocket, assessed, conditions)   # and its saved rod
     return _noted(assessed, tilt_note(launch))   # the caller's tilt, in degrees too
 
 

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 # warnings that say in what wind it may fly, the saved wind's first: an .ork no-go in its own saved simulation's wind
-# (saved_wind.py), the envelope's limit, the stated wind's margin
-WIND_LIMITS = ("saved_wind", "envelope", "margin_in_wind")
+# (saved_wind.py) or from its saved rod (saved_rod.py), the envelope's limit, the stated wind's margin
+WIND_LIMITS = ("saved_wind", "saved_rod", "envelope", "margin_in_wind")
 # (check, value) of what was not flown: the motor, its charge not timed, a staged flight not flown (its recovery)
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed"), ("recovery", "not assessed")}
 # A charge fired far from apogee (a booster's C6-0 at burnout) fails the opening it makes too: the charge's timing,
@@ -41,7 +41,7 @@ def headline(analysis, beside_verdict: bool = False) -> str:
         return undecided[0].message
     # The wind it may fly in first: the condition an RSO signs for (a stable sort keeps the others' order)
     warns = sorted((c for c in analysis.checks if c.status == "warn"),
-                   key=lambda c: (c.name != WIND_LIMITS[0], c.name not in WIND_LIMITS))
+                   key=lambda c: (c.name not in WIND_LIMITS[:2], c.name not in WIND_LIMITS))
     if warns:
         first = warns[0].message
         if beside_verdict and SAID_BY_VERDICT.get(analysis.verdict) == warns[0].name:

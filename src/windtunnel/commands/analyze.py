@@ -132,7 +132,7 @@ def judged(path, rocket, inputs, motor_specs=(), mach=0.3, min_margin=1.0, max_m
 
 def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_limit_text=None, rail_text=None,
         alpha=None, compare=False, design=None, config=None, flight_wind_text=None, staged_inputs=None,
-        site_text=None, temperature=None, day=None):
+        site_text=None, temperature=None, day=None, own_launch=True):
     """The analysis, its margins in flight (max Mach, max q), its rail exit and envelope, and its checks,
     from the options as typed (analyze, report). ``staged_inputs``: (input options, --motor values) of DESIGN;
     when it flies staged, its recovery checks and flight facts are the staged flight's. Every flight flies in
@@ -146,7 +146,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from ..errors import NotCovered
     from ..inputs.mesh.construction import measured
     from .fly import day_launch, design_rail
-    from ..saved_wind import day_of, saved_wind, with_saved_wind
+    from ..saved_rod import saved_rod, with_saved_rod
+    from ..saved_wind import day_of, options_text, saved_wind, with_saved_wind
 
     given_rocket = rocket
     given = dict(mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin, alpha=alpha, design=design,
@@ -202,13 +203,20 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
                           vehicle=vehicle, unflown=unflown, day=day, late_staging=late, rail_text=rail_text)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
-    # An .ork whose saved simulation flew in wind, none stated here: judged in that wind too (saved_wind.py)
-    saved = saved_wind(design, config, flies and day.wind.calm, flight_wind_text)
-    if saved is None or assessed.ready == "no-go":
+    # An .ork whose saved simulation flew in wind, none stated here: judged in that wind too (saved_wind.py), and
+    # from its saved rod where that is shorter than the rail flown (saved_rod.py); not again in those runs themselves
+    saved = saved_wind(design, config, flies and day.wind.calm, flight_wind_text) if own_launch else None
+    rod = saved_rod(design, config, flies, given["rail_text"] is not None, rail) if own_launch else None
+    if saved is not None and assessed.ready != "no-go":
+        wind_text, windy_day = day_of(*saved, day_given)
+        windy = run(given_rocket, **given, flight_wind_text=wind_text, day=windy_day, own_launch=False)
+        assessed = with_saved_wind(assessed, windy, *saved)
+    if rod is None or assessed.ready == "no-go":
         return assessed
-    wind_text, windy_day = day_of(*saved, day_given)
-    windy = run(given_rocket, **given, flight_wind_text=wind_text, day=windy_day)
-    return with_saved_wind(assessed, windy, *saved)
+    wind_text, rod_day = day_of(*saved, day_given) if saved is not None else (flight_wind_text, day_given)
+    short = run(given_rocket, **{**given, "rail_text": f"{rod:.4g} m"}, flight_wind_text=wind_text, day=rod_day,
+                own_launch=False)
+    return with_saved_rod(assessed, short, rod, rail, "" if saved is None else options_text(*saved))
 
 
 def _option_name(name: str) -> str:

@@ -470,6 +470,7 @@ CHECK_SIZE, CHECK_PAD = 6.5, 0.8
 CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin at rail exit",
                 "margin_burnout": "Margin at burnout", "margin_max_mach": "Margin at max Mach",
                 "margin_max_q": "Margin at max q", "margin_in_wind": "Margin in wind", "saved_wind": "In saved wind",
+                "saved_rod": "From saved rod",
                 "overstable": "Overstability", "fin_flutter": "Fin flutter", "envelope": "Crosswind",
                 "memo_rule": "Memo's design rule", "rail_exit_speed": "Rail-exit speed",
                 "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "motor_curve": "Motor curve",

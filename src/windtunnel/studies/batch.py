@@ -201,7 +201,7 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from ..inputs import load
     from ..inputs import MESH_SUFFIXES
     from ..plausibility.size import refuse_implausible
-    from .assess import assess_file, with_own_launch, with_saved_wind
+    from .assess import assess_file, with_own_launch, with_saved_rod, with_saved_wind
     from .rows import analysis_row, failure
 
     cell, others = "", None   # (others: None for a report that is no .ork's)
@@ -219,6 +219,7 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         result = assess_file(path, rocket, options)   # a staged design's staged, as analyze's
         if path.suffix.lower() == ".ork":   # and, as analyze, in its saved simulation's wind too
             result = with_saved_wind(path, rocket, result, options)
+            result = with_saved_rod(path, rocket, result, options)   # and from its saved rod, where shorter
             # its other motor configurations of another go / no-go, judged as analyze --all-configs judges them
             from ..commands.configs import differing
             from ..commands.report import INPUT_OPTIONS

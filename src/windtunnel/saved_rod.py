@@ -1,0 +1,46 @@
+"""An .ork's own launch rod: where OpenRocket's saved simulations of the configuration launched from a rod shorter
+than the rail flown (no --rail given: 1 m), the rocket is judged from that rod too. The simple rocket saved with a
+0.3 m rod read a bare GO from the 1 m default (15.8 m/s off the rail), with one line below the table naming the rod;
+from its own rod it leaves at 4.6 m/s and is NO-GO. A rod the designer typed into OpenRocket is the club's
+hardware, as likely the launch day's as the wind its simulation flew in (saved_wind.py): a ``saved_rod`` warning,
+which the ready line puts first (ready_line.WIND_LIMITS), says so with the options that judge it there. A longer
+saved rod only helps, and stays the note it was (commands/common.ork_launch_notes)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+# A saved rod this much shorter than the rail flown is another launch (ork_launch_notes' 5 %: a 40 in rod is 1 m)
+SHORTER = 0.05
+
+
+def saved_rod(design, config, flies: bool, rail_given: bool, rail: float) -> float | None:
+    """The shortest rod (m) OpenRocket's saved simulations of ``config`` launched from (ork.load.stored_launch), for
+    an .ork that flies whole with no rail given, where it is shorter than the ``rail`` flown; None otherwise."""
+    if not flies or rail_given or design is None or Path(design).suffix.lower() != ".ork":
+        return None
+    from .inputs.ork.load import stored_launch
+    rod = min((value for _, value in stored_launch(design, config)["rods"]), default=None)
+    return rod if rod is not None and rod < (1 - SHORTER) * rail else None
+
+
+def with_saved_rod(result, short, rod: float, rail: float, wind_options: str = ""):
+    """``result`` (from the ``rail`` flown) with the ``saved_rod`` warning where ``short``, the same analysis from
+    the saved ``rod`` (in the saved wind too where there is one: ``wind_options``, as typed), is no-go and ``result``
+    is not; ``result`` itself otherwise. Placed after the envelope's check, with the saved wind's."""
+    from .analysis import changed
+    from .checks import Check
+    from .ready_line import headline
+    if short.ready != "no-go" or result.ready == "no-go":
+        return result
+    failed = [c for c in short.checks if c.status == "fail"]
+    others = [c.name for c in failed[1:]]
+    also = f"; {' and '.join(others)} {'fails' if len(others) == 1 else 'fail'} too" if others else ""
+    there = f"{failed[0].name} fails there: {failed[0].message.rstrip('.')}{also}" if failed else headline(short)
+    options = f'--rail "{rod:.4g} m"' + (f" {wind_options}" if wind_options else "")
+    message = (f"NO-GO from the {rod:.3g} m rod of OpenRocket's saved simulation of this configuration"
+               f"{' (in its wind)' if wind_options else ''}: {there}. This {result.ready.upper()} is from a "
+               f"{rail:.3g} m rail; {options} judges it from that rod.")
+    check = Check("saved_rod", "warn", "no-go", f"go from a {rod:.3g} m rod", None, None, "", message)
+    checks = list(result.checks)
+    at = max((i + 1 for i, c in enumerate(checks) if c.name in ("saved_wind", "envelope")), default=len(checks))
+    return changed(result, checks=tuple(checks[:at] + [check] + checks[at:]))
