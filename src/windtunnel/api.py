@@ -72,8 +72,9 @@ def _path(value, field: str, what: str) -> None:
 def _rocket(design):
     from .model import Rocket
 
-    if isinstance(design, Rocket):
-        return design
+    if isinstance(design, Rocket):   # built in code, or changed so: held to what a file is held to
+        from .api_rocket import checked
+        return checked(design)
     _path(design, "design", "a windtunnel Rocket or a file path windtunnel.load reads")
     return load(design)
 
@@ -262,7 +263,7 @@ def assess(design, launch=None, cg: float | None = None, mach: float = 0.3, min_
         from .api_args import balance
         conditions = replace(conditions, cg=balance(cg, rocket, "cg"))   # as --cg: a point inside the rocket
     if isinstance(design, Rocket):
-        assessed = assess(design, conditions)
+        assessed = assess(rocket, conditions)
     else:
         from .studies.assess import assess_file, with_saved_wind
         assessed = assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze
