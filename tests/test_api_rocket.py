@@ -88,3 +88,22 @@ def test_every_loaded_rocket_passes_the_check():
                  ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"):
         rocket = windtunnel.load(path)
         assert checked(rocket) is rocket, path
+
+
+def test_a_loaded_ork_rocket_is_judged_in_its_saved_wind_as_its_path_is(run_cli):
+    """assess(load(path)) of the 3D-printable .ork, the README's flow, read a bare GO ("1 warning, the first: In the
+    lightest crosswind …") where assess(path) and analyze lead with "NO-GO in the wind of OpenRocket's saved
+    simulation" (0.64 cal there), and its report left that out; load(path, config=2) is judged in configuration 2's
+    saved runs, as analyze --config 2."""
+    import json
+    from windtunnel.api import _assessed
+    path = ROOT / "tests" / "data" / "ork" / "3d-printable-nose-cone-and-fins.ork"
+    rocket = windtunnel.load(path)
+    got = windtunnel.assess(rocket).to_dict()
+    assert got == windtunnel.assess(path).to_dict()
+    assert got["ready_reason"].startswith("2 warnings, the first: NO-GO in the wind of OpenRocket's saved simulation")
+    assert "saved_wind" in [c.name for c in _assessed(windtunnel.analyze(rocket)).checks]   # report(Analysis)'s
+    assert "saved_wind" not in [c.name for c in windtunnel.assess(rocket, launch=windtunnel.Launch()).checks]
+    simple = ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork"
+    printed = json.loads(run_cli("analyze", simple, "--config", "2", "--json")[1])
+    assert json.loads(windtunnel.to_json(windtunnel.assess(windtunnel.load(simple, config=2)))) == printed

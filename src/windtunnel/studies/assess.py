@@ -134,16 +134,17 @@ def assess_file(path, rocket, conditions: Conditions):
                              lambda k: load(path, stage=k), conditions)
 
 
-def with_saved_wind(path, rocket, result, conditions: Conditions):
+def with_saved_wind(path, rocket, result, conditions: Conditions, config: str | None = None):
     """``result`` (``assess_file``'s, of calm air) with analyze's ``saved_wind`` warning: an .ork whose saved
     simulation of the configuration flew in wind, judged in that wind too where the day gives none
     (saved_wind.py). A batch row of the 3D-printable example read a bare go where analyze leads with
-    "NO-GO in the wind of OpenRocket's saved simulation" (0.64 cal there)."""
+    "NO-GO in the wind of OpenRocket's saved simulation" (0.64 cal there). ``config``: the motor configuration whose
+    saved runs are read, as --config names it (None: the file's default)."""
     from ..flight.rail import Launch
     from ..saved_wind import as_read, saved_wind, with_saved_wind as warned
     calm = conditions.day is None or conditions.day.wind.calm
     flies = rocket.motor is not None and rocket.flies_whole and calm
-    saved = saved_wind(path, None, flies, None)
+    saved = saved_wind(path, config, flies, None)
     if saved is None or result.ready == "no-go":
         return result
     # the wind as analyze judges it there: read from its --wind and --turbulence as typed, at 10 m on the power-law
