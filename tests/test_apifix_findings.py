@@ -104,3 +104,25 @@ def test_a_position_written_with_its_unit_gets_no_unit_slip_hint(run_cli, tmp_pa
     said = "'weight' (56.7 g) is placed 25.4 mm from the nose tip, where the rocket has no room for it"
     assert said in rows['"1 in"'] and rows['"1 in"'].endswith("check its position.")
     assert said in rows["25.4"] and rows["25.4"].endswith("check its position; did you mean 25.4 cm?")
+
+
+def test_a_motor_path_pivot_positions_and_a_constant_drag_are_held_in_one_input_error():
+    """load(motors=Path("Estes_C6.eng")) was a TypeError deep inside (the same file as a str flew), motors=5 another;
+    pivot(pivots=[0.2]) and alpha=[0] were pivot.sweep's raw ValueErrors; fly(drag=ConstantDrag(nan, A)) was "cannot
+    convert float NaN to integer", a C_D of -0.5 a KeyError 'landing', an area of 0 flew drag-free to 1,473 m."""
+    from pathlib import Path
+
+    from windtunnel.flight.drag import ConstantDrag
+    eng = Path(__file__).resolve().parents[1] / "src" / "windtunnel" / "data" / "motors" / "Estes_C6.eng"
+    assert windtunnel.load(ALPHA, motors=eng).motor.motor == windtunnel.load(ALPHA, motors=str(eng)).motor.motor
+    assert windtunnel.load(ALPHA, motors=[eng]).motor.motor.designation == "C6"
+    area = windtunnel.load(ALPHA).reference_area
+    cases = [(lambda: windtunnel.load(ALPHA, motors=5), "motors: expected a motor as --motor takes one"),
+             (lambda: windtunnel.pivot(ALPHA, pivots=[0.2]), "pivots: expected two or more positions rising"),
+             (lambda: windtunnel.pivot(ALPHA, pivots=[0.2, 0.15]), "pivots: expected two or more positions rising"),
+             (lambda: windtunnel.pivot(ALPHA, alpha=[0.0]), "alpha: the α grid rises from 0"),
+             (lambda: windtunnel.fly(ALPHA, drag=ConstantDrag(float("nan"), area)), "drag.value: must be a finite"),
+             (lambda: windtunnel.fly(ALPHA, drag=ConstantDrag(-0.5, area)), "drag.value: -0.5 is outside 0.01–5"),
+             (lambda: windtunnel.fly(ALPHA, drag=ConstantDrag(0.5, 0.0)), "drag.reference_area: expected an area")]
+    for call, line in cases:
+        assert refusal(call).startswith(line), (line, refusal(call))

@@ -47,7 +47,8 @@ def load(path, **options):
             rocket = read(path, **options, **({} if motors is None else {"motors": motors}))
         else:   # as --motor: "C6-5", "2=C6-0", a .eng file, for a mesh, a design or an .ork
             from .commands.common import motored
-            rocket = motored(Path(path), options, (motors,) if isinstance(motors, (str, Path)) else tuple(motors))
+            from .api_args import motor_specs
+            rocket = motored(Path(path), options, motor_specs(motors))
     except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
         missing = exc.field == "" and options.get("extras") is not None and exc.file == str(options["extras"])
         field = "extras" if missing else _ARGUMENTS.get(exc.field, exc.field)

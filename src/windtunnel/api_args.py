@@ -97,10 +97,37 @@ def fly_options(rocket, method, options: dict) -> tuple[str, dict]:
         from . import limits
         checked["rtol"] = limits.check("flight_rtol", real(options["rtol"], "rtol"), "", "rtol")
     if options.get("drag") is not None:
-        instance(options["drag"], (DragModel, ConstantDrag), "drag", "flight.drag.DragModel or ConstantDrag")
+        drag = instance(options["drag"], (DragModel, ConstantDrag), "drag", "flight.drag.DragModel or ConstantDrag")
+        if isinstance(drag, ConstantDrag):   # as --cd's C_D (NaN was a raw ValueError, an area of 0 flew drag-free)
+            from . import limits
+            limits.check("drag_coefficient", real(drag.value, "drag.value"), "", "drag.value")
+            area = real(drag.reference_area, "drag.reference_area", "an area in m²")
+            if not (math.isfinite(area) and area > 0):
+                raise InputError("", "drag.reference_area", f"expected an area in m² more than 0 (the rocket's is "
+                                                            f"{rocket.reference_area:.4g} m²), got {area!r}")
     if options.get("launch_cg") is not None:   # as analyze's cg
         checked["launch_cg"] = balance(options["launch_cg"], rocket, "launch_cg")
     return method, checked
+
+
+def motor_specs(motors) -> tuple[str, ...]:
+    """``windtunnel.load``'s ``motors`` as --motor's values: a designation ("C6-5", "2=C6-0") or a thrust-curve file
+    (a str or a Path), or several of them; else an ``InputError`` naming it (a Path was a TypeError deep inside)."""
+    import os
+    given = (motors,) if isinstance(motors, (str, os.PathLike)) else motors
+    try:
+        specs = tuple(given)
+    except TypeError:
+        specs = None
+    if specs is None or any(not isinstance(m, (str, os.PathLike)) for m in specs):
+        raise InputError("", "motors", f"expected a motor as --motor takes one (\"C6-5\", \"2=C6-0\", a .eng or .rse "
+                                       f"file) or a list of them, got {motors!r}"[:200])
+    return tuple(os.fspath(m) for m in specs)
+
+
+def values_said(values) -> str:
+    """Numbers as a list of plain floats ("[0.2, 0.15]"), not numpy's repr."""
+    return "[" + ", ".join(f"{float(v):g}" for v in values) + "]"
 
 
 def thresholds(value):
@@ -145,7 +172,8 @@ def pivot_grid(rocket, alpha, pivots, displacements):
         alpha = _numbers(alpha, "alpha", "angles of attack in radians")
         limits.check_count("alpha_angles", alpha.size, "", "alpha")
         degrees = np.degrees(alpha)
-        if degrees[0] != 0 or np.any(np.diff(degrees) <= 0) or degrees[-1] > limits.RANGES["alpha"].high:
+        if alpha.size < 2 or degrees[0] != 0 or np.any(np.diff(degrees) <= 0) or \
+                degrees[-1] > limits.RANGES["alpha"].high:   # (one angle was pivot.sweep's raw ValueError)
             raise InputError("", "alpha", "the α grid rises from 0 (the released state each pivot starts from) to "
                                           "at most π/2 rad (90°), as --alpha 0:STOP:STEP")
     if isinstance(pivots, Integral) and not isinstance(pivots, bool):
@@ -155,6 +183,9 @@ def pivot_grid(rocket, alpha, pivots, displacements):
         positions = _numbers(pivots, "pivots", "a count or positions in metres from the nose tip")
         limits.check_count("pivot_cells", positions.size, "", "pivots")
         pivots = np.array([balance(x, rocket, f"pivots[{i}]", fore=0.0) for i, x in enumerate(positions)])
+        if pivots.size < 2 or np.any(np.diff(pivots) <= 0):   # (pivot.sweep's raw "the pivots must ascend" before)
+            raise InputError("", "pivots", f"expected two or more positions rising from the nose tip aft, got "
+                                           f"{values_said(positions)}"[:200])
         count = pivots.size
     from .pivot import alpha_grid
     angles = (alpha_grid() if alpha is None else alpha).size   # (run's default grid, 0–90° by 1°)
