@@ -107,3 +107,19 @@ def test_a_loaded_ork_rocket_is_judged_in_its_saved_wind_as_its_path_is(run_cli)
     simple = ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork"
     printed = json.loads(run_cli("analyze", simple, "--config", "2", "--json")[1])
     assert json.loads(windtunnel.to_json(windtunnel.assess(windtunnel.load(simple, config=2)))) == printed
+
+
+def test_a_motor_built_in_code_is_held_as_a_thrust_curve_file_is():
+    """A Motor whose propellant outweighs it (a burnout mass below 0) hung assess for minutes; a NaN in its curve was
+    said as "the drag is far larger than the rocket's weight"; a list for the curve was "unhashable type: 'list'"."""
+    rocket = hand_rocket()
+    motor = rocket.motor.motor
+
+    def with_motor(**changes):
+        return replace(rocket, motor=replace(rocket.motor, motor=replace(motor, **changes)))
+    with pytest.raises(windtunnel.InputError, match=r"Rocket.motor.motor.propellant_mass: 0.0462 kg, more than"):
+        windtunnel.analyze(with_motor(propellant_mass=2 * motor.total_mass))   # (analyze: no flight to hang in)
+    refused(with_motor(thrust=motor.thrust[:3] + (float("nan"),) + motor.thrust[4:]),
+            r"Rocket.motor.motor.thrust\[3\]: must be a finite number")
+    refused(with_motor(thrust=list(motor.thrust)), "Rocket.motor: holds a list")
+    refused(with_motor(time=motor.time[:-1]), r"Rocket.motor.motor.thrust: expected a number at each of the")

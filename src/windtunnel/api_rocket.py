@@ -162,12 +162,36 @@ def _structure(st, at: str, file: str) -> None:
 
 
 def _mount(mount, at: str, file: str) -> None:
+    _motor(mount.motor, f"{at}.motor", file)
     _number(mount.x_aft, f"{at}.x_aft", file, "the motor's aft end in m from the nose tip")
     if mount.delay is not None:
         _number(mount.delay, f"{at}.delay", file, "a delay in s", low=0.0)
     if mount.bore is not None:
         _number(mount.bore, f"{at}.bore", file, "a diameter in m", low=0.0, above=True)
     _count(mount.count, f"{at}.count", file)
+
+
+def _motor(motor, at: str, file: str) -> None:
+    """A Motor as the thrust-curve readers give one (inputs/motors.physical): a propellant heavier than its motor
+    (a burnout mass below 0) hung assess for minutes; a NaN in the curve was said as "the drag is far larger than the
+    rocket's weight"."""
+    for name in ("diameter", "length", "total_mass"):
+        _number(getattr(motor, name), f"{at}.{name}", file, "a size in SI (m, kg)", low=0.0, above=True)
+    _number(motor.propellant_mass, f"{at}.propellant_mass", file, "a mass in kg", low=0.0)
+    if motor.propellant_mass > motor.total_mass:
+        raise InputError(file, f"{at}.propellant_mass", f"{motor.propellant_mass:g} kg, more than the motor's "
+                                                        f"total_mass {motor.total_mass:g} kg")
+    curves = {"time": motor.time, "thrust": motor.thrust, "mass_curve": motor.mass_curve, "cg_curve": motor.cg_curve}
+    for name, curve in curves.items():
+        if curve is None and name in ("mass_curve", "cg_curve"):
+            continue
+        if len(curve) < 2 or len(curve) != len(motor.time):
+            raise InputError(file, f"{at}.{name}", f"expected a number at each of the {len(motor.time)} time points "
+                                                   f"(two or more), got {len(curve)}")
+        for k, value in enumerate(curve):
+            _number(value, f"{at}.{name}[{k}]", file, "a number in SI (s, N, kg, m)", low=0.0)
+    if any(b < a for a, b in zip(motor.time, motor.time[1:])):
+        raise InputError(file, f"{at}.time", "must rise from the ignition (s from 0, in order)")
 
 
 def _recovery(device, at: str, file: str) -> None:
