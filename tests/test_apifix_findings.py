@@ -126,3 +126,16 @@ def test_a_motor_path_pivot_positions_and_a_constant_drag_are_held_in_one_input_
              (lambda: windtunnel.fly(ALPHA, drag=ConstantDrag(0.5, 0.0)), "drag.reference_area: expected an area")]
     for call, line in cases:
         assert refusal(call).startswith(line), (line, refusal(call))
+
+
+def test_json_md_names_the_dynamic_stability_keys_fly_s_function_lacks(run_cli):
+    """docs/json.md said windtunnel.fly(…).to_dict() is fly --json's `flight`: its dynamic_stability rows lack the
+    margin_cal, alpha_deg and margin_at_alpha_cal fly --json adds (commands/fly._stability_margins)."""
+    import json
+    from pathlib import Path
+    row = next(line for line in (Path(__file__).resolve().parents[1] / "docs" / "json.md").read_text().splitlines()
+               if line.startswith("| Python API"))
+    printed = json.loads(run_cli("fly", ALPHA, "--json")[1])["flight"]["dynamic_stability"]
+    own = windtunnel.fly(ALPHA).to_dict()["dynamic_stability"]
+    lacking = {key for name, keys in printed.items() for key in set(keys) - set(own[name])}
+    assert lacking and all(f"`{key}`" in row for key in lacking) and "`dynamic_stability` rows'" in row, lacking
