@@ -54,7 +54,8 @@ def test_a_rocket_built_with_lists_is_refused_not_kept_stale():
     first (1.60 cal, with a 60 g camera appended), and assess of it was a raw TypeError."""
     rocket = hand_rocket()
     listed = replace(rocket, masses=list(rocket.masses))
-    refused(listed, r"Rocket.masses: holds a list: .* give tuple")
+    refused(listed, r"Rocket.masses: is a list: a Rocket's parts are a tuple")
+    refused(replace(rocket, masses=(m for m in rocket.masses)), "Rocket.masses: is a generator")
     fins = replace(rocket.fins[0], planform=[list(p) for p in rocket.fins[0].planform])
     refused(replace(rocket, fins=(fins,)), "Rocket.fins: holds a list")
 

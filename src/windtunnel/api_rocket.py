@@ -12,6 +12,7 @@ from .errors import InputError
 from .shapes import SHAPES
 
 KINDS = ("nose", "body", "transition")
+PARTS = ("body", "fins", "masses", "lugs", "tube_fins", "pods")   # a Rocket's tuples of parts
 # m: how far a body's segment may start from where the one ahead ends (every loaded input's meet exactly)
 JOINT = 1e-6
 # a fin set's body_radius against the body's radius at its mid-root, as the readers take it (the loaded inputs:
@@ -64,7 +65,13 @@ def checked(rocket):
 
 def _frozen(rocket, file: str) -> None:
     """A Rocket is frozen, and what an analysis works out of it is kept with it: a list in it (``masses=[…]``)
-    appended to after one analysis was not seen by the next. Its hash is what finds a list anywhere in it."""
+    appended to after one analysis was not seen by the next. Its hash is what finds a list anywhere in it; a
+    generator (``masses=(m for m in …)``) hashes, but is used up by the first pass over it."""
+    for name in PARTS:
+        value = getattr(rocket, name)
+        if not isinstance(value, tuple):
+            raise InputError(file, f"Rocket.{name}", f"is a {type(value).__name__}: a Rocket's parts are a tuple "
+                                                     "(give tuple(…))")
     try:
         hash(rocket)
     except TypeError:
