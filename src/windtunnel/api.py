@@ -47,7 +47,8 @@ def load(path, **options):
             rocket = read(path, **options, **({} if motors is None else {"motors": motors}))
         else:   # as --motor: "C6-5", "2=C6-0", a .eng file, for a mesh, a design or an .ork
             from .commands.common import motored
-            rocket = motored(Path(path), options, (motors,) if isinstance(motors, (str, Path)) else tuple(motors))
+            from .api_args import motor_specs
+            rocket = motored(Path(path), options, motor_specs(motors))
     except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
         missing = exc.field == "" and options.get("extras") is not None and exc.file == str(options["extras"])
         field = "extras" if missing else _ARGUMENTS.get(exc.field, exc.field)
@@ -72,8 +73,9 @@ def _path(value, field: str, what: str) -> None:
 def _rocket(design):
     from .model import Rocket
 
-    if isinstance(design, Rocket):
-        return design
+    if isinstance(design, Rocket):   # built in code, or changed so: held to what a file is held to
+        from .api_rocket import checked
+        return checked(design)
     _path(design, "design", "a windtunnel Rocket or a file path windtunnel.load reads")
     return load(design)
 
@@ -213,6 +215,19 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     return report_mod.write(analysis, path, paper, png=png)
 
 
+def _in_saved_wind(rocket, assessed, conditions, launch):
+    """``assessed`` (of a Rocket) with analyze's ``saved_wind`` warning where the Rocket is an .ork's that ``load``
+    read, its file still there, and no launch is given, as its path's: the README's ``assess(load(path))`` of the
+    3D-printable example read a bare GO where the path and analyze lead with "NO-GO in the wind of OpenRocket's saved
+    simulation" (0.64 cal there), and so did its report."""
+    source = Path(rocket.source) if rocket.source else None
+    if launch is not None or source is None or source.suffix.lower() != ".ork" or not source.is_file():
+        return assessed
+    from .studies.assess import with_saved_wind
+    c = rocket.motor_configuration   # (the saved runs of the configuration it was loaded as: load(path, config=N))
+    return with_saved_wind(source, rocket, assessed, conditions, None if c is None else str(c.number))
+
+
 def _assessed(analysis, launch=None):
     """An ``Analysis`` of ``windtunnel.analyze`` (no checks) with the checks and go / no-go ``assess`` gives at its
     Mach, thresholds and measured CG, flown from ``launch`` (else the rocket's own [launch])."""
@@ -227,7 +242,7 @@ def _assessed(analysis, launch=None):
     t = analysis.thresholds
     conditions = replace(assessed_conditions(rocket, launch), mach=analysis.mach, min_margin=t.stable,
                          max_margin=t.overstable, cg=analysis.launch.cg if analysis.cg_given else None)
-    return checked(analysis, conditions)
+    return _in_saved_wind(rocket, checked(analysis, conditions), conditions, launch)
 
 
 @_named_options
@@ -262,7 +277,7 @@ def assess(design, launch=None, cg: float | None = None, mach: float = 0.3, min_
         from .api_args import balance
         conditions = replace(conditions, cg=balance(cg, rocket, "cg"))   # as --cg: a point inside the rocket
     if isinstance(design, Rocket):
-        assessed = assess(design, conditions)
+        assessed = _in_saved_wind(rocket, assess(rocket, conditions), conditions, launch)
     else:
         from .studies.assess import assess_file, with_saved_rod, with_saved_wind
         assessed = assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze
