@@ -233,47 +233,62 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: s
     copies = [s for s in enclosed
               if any(shells.shared(rays, s, o) > DOUBLED * volume[s] for o in enclosed
                      if o == s or abs(volume[o] / volume[s] - 1.0) <= TWIN)]
-    if not copies:
+    pair = _nested(label, t, rays, enclosed, copies, volume)
+    if not copies and pair is None:
         return ()
+    listed = copies or [pair[0]]      # (an inner wall alone: no copy of its size, the part around it thick)
     x = t[:, :, 0]
     said = []
-    for s in copies[:3]:
+    for s in listed[:3]:
         mine = label == s
         said.append(f"{float(x[mine].min()) / scale:.4g}–{float(x[mine].max()) / scale:.4g} {unit} from the nose, "
                     f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
-    more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
+    more = f", and {len(listed) - 3} more" if len(listed) > 3 else ""
     shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
     cause = ("a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in CAD and "
              "export again")
-    if (pair := _nested(label, t, rays, enclosed, copies, volume)) is not None:
+    if not copies:   # no copy: a part drawn solid inside one drawn solid is the other reading (weighed as their union)
+        cause = ("a part drawn solid inside another drawn solid (a weight in a solid nose) reads so too, its "
+                 "material taken for the other's: give --mass and --cg")
+    if pair is not None:
         inner, outer = (f"{float(x[label == k].min()) / scale:.4g}–{float(x[label == k].max()) / scale:.4g} {unit}"
                         for k in pair)
         cause = (f"the shell at {inner} lies wholly inside the one at {outer}: a hollow part's inner wall exported as "
                  "its own shell with its faces the wrong way (normals outward, a solid, not a cavity) reads so; flip "
                  "that wall's normals or export the part as one solid; else " + cause)
-    return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another "
+    return (f"{len(listed)} of the mesh's {shells_with_volume} shells occupy the same space as another "
             f"({'; '.join(said)}{more}): {cause}",)
 
 
 NESTED = 0.99   # of a shell's volume inside a bigger one: wholly inside it (the rays' cells blur its surface a little)
 WALL = 0.02     # of the inner shell's volume: the least the outer encloses beyond it (a copy re-exported differs less)
+FILLS = 0.4     # of the outer's solid on the rays through the inner: an inner wall, the part around it a wall thick (a
+                # 40 mm cone nose shelled 2.5 mm: 0.65; 5 mm: 0.5 by hand), not a part set deep into a bigger one
+                # drawn solid (a 60 mm shoulder in the Alpha's solid 270 mm body: 0.25)
 
 
 def _nested(label: np.ndarray, t: np.ndarray, rays, enclosed, copies, volume: np.ndarray) -> tuple[int, int] | None:
-    """(inner, outer): a shell of ``enclosed`` wholly inside one of ``copies`` (``doubled_shells``), both closed
-    and outward, the outer bigger by a wall and reaching beyond it along the axis and around it: the inner wall of a
-    hollow part written outward (a solid where its cavity is), not a copy of it. None: no such pair."""
+    """(inner, outer): a shell of ``enclosed`` wholly inside another (``doubled_shells``), both closed and outward,
+    the outer bigger by a wall and reaching beyond it along the axis and around it, and one of ``copies`` or
+    filled by it (FILLS, along the rays through it): the inner wall of a hollow part written outward (a solid where
+    its cavity is), not a copy of it. None: no such pair. (Only an outer among the copies was asked before: a nose
+    shelled 2.5 mm, its inner wall 61 % of its volume, was weighed solid as their union, GO for NO-GO.)"""
     from . import shells
 
-    def extent(k):
-        p = t[label == k].reshape(-1, 3)
-        return float(p[:, 0].min()), float(p[:, 0].max()), float(np.hypot(p[:, 1], p[:, 2]).max())
+    count = int(label.max()) + 1
+    p = np.asarray(t, dtype=np.float64)
+    lo, hi = np.full(count, np.inf), np.full(count, -np.inf)
+    np.minimum.at(lo, label, p[:, :, 0].min(axis=1))
+    np.maximum.at(hi, label, p[:, :, 0].max(axis=1))
+    reach = np.zeros(count)
+    np.maximum.at(reach, label, np.hypot(p[:, :, 1], p[:, :, 2]).max(axis=1))
     for s in enclosed:
-        for o in copies:
-            if o == s or volume[o] < (1.0 + WALL) * volume[s] or shells.shared(rays, s, o) < NESTED * volume[s]:
+        around = np.flatnonzero((lo <= lo[s]) & (hi >= hi[s]) & (reach > reach[s])
+                                & (volume >= (1.0 + WALL) * volume[s]))
+        for o in around:
+            if o == s or shells.shared(rays, s, o) < NESTED * volume[s]:
                 continue
-            (s0, s1, sr), (o0, o1, orad) = extent(s), extent(o)
-            if o0 <= s0 and s1 <= o1 and sr < orad:
+            if o in copies or shells.filled(rays, s, o) >= FILLS:
                 return int(s), int(o)
     return None
 

@@ -230,6 +230,16 @@ def shared(r: Rays, a: int, b: int) -> float:
     return float(length[(own >= 1) & (other >= 1)].sum()) * r.cell
 
 
+def filled(r: Rays, inner: int, outer: int) -> float:
+    """The share of ``outer``'s solid, on the rays that cross ``inner``, that ``inner`` encloses too: near 1 where
+    ``inner`` is a hollow part's inner wall (the part about it a wall thick), small where a part is set deep into a
+    bigger one drawn solid (a shoulder in a solid body, the body going on past it)."""
+    crossing = np.isin(r.ray, np.unique(r.ray[r.shell == inner]))
+    own, length = r.runs(np.where(r.shell == outer, r.step, 0))
+    size = float(length[crossing & (own >= 1)].sum()) * r.cell
+    return shared(r, inner, outer) / size if size > 0 else 0.0
+
+
 def inside_solid(r: Rays, shell: int, solid: np.ndarray) -> float:
     """The fraction of the region ``shell`` encloses (whichever way it is wound) that lies where the shells
     marked in ``solid`` (outward ones) enclose: W ≥ 1 counting only them. 0 when no ray crosses it."""

@@ -1,0 +1,55 @@
+"""Findings of the real-CAD-exports round (mesh3): a shelled nose's inner wall written outward weighed solid."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import meshing
+
+PLA = 1240.0    # kg/m³ (materials.py)
+
+
+def _fin(roll: float) -> np.ndarray:
+    """A fin plate 3 mm thick (m): root 80 mm along the tube from x 0 at r 19.5 mm, span to r 52 mm, tip 40 mm."""
+    import trimesh
+
+    corners = np.array([(x, r, t) for x, r in ((0.0, 19.5), (80.0, 19.5), (40.0, 52.0), (0.0, 52.0))
+                        for t in (-1.5, 1.5)]) / 1000.0
+    plate = trimesh.convex.convex_hull(corners)
+    plate.apply_transform(trimesh.transformations.rotation_matrix(roll, [1, 0, 0]))
+    return np.asarray(plate.triangles)
+
+
+def _shelled(path: Path, cavity: str) -> Path:
+    """A 520 mm rocket (x from the tail, m) as separate shells: a solid cone nose 120 mm long, 40 mm wide, on a 1 mm
+    tube 400 mm long, three fins; ``cavity`` "in" or "out": the nose shelled, its inner wall (a cone 17 mm × 102 mm
+    from 3 mm above its base) a shell of its own wound inward (a cavity) or outward (as a shelled body's inner faces
+    written as their own solid are); "" none."""
+    parts = [meshing.revolve([0.400, 0.400, 0.520], [0.0, 0.020, 0.0], 48),
+             meshing.revolve([0.0, 0.0, 0.400, 0.400], [0.019, 0.020, 0.020, 0.019], 48, closed=True)]
+    parts += [_fin(2.0 * math.pi * k / 3) for k in range(3)]
+    if cavity:
+        wall = meshing.revolve([0.403, 0.403, 0.505], [0.0, 0.017, 0.0], 48)
+        parts.append(wall[:, ::-1] if cavity == "in" else wall)
+    path.write_bytes(meshing.stl_bytes(np.concatenate(parts) * 1000.0))
+    return path
+
+
+def test_a_shelled_nose_whose_inner_wall_is_wound_outward_is_not_weighed_solid(tmp_path):
+    """The cavity wound outward read STABLE 1.18 cal, GO (with an E12), the nose weighed solid, "weighed once, as
+    their union" (a shoulder set into a body, it said); as a cavity the rocket is UNSTABLE -0.09 cal. Only an inner
+    wall as big as a copy of the part (thin walls) was named. The independent number: the cavity's mass by hand."""
+    hollow = windtunnel.load(_shelled(tmp_path / "in.stl", "in"), units="mm", material="PLA")
+    assert not hollow.incomplete, hollow.incomplete
+    wrong = windtunnel.load(_shelled(tmp_path / "out.stl", "out"), units="mm", material="PLA")
+    assert wrong.incomplete and "lies wholly inside the one at" in wrong.incomplete[0], wrong.incomplete
+    assert "flip that wall's normals" in wrong.incomplete[0]
+    assert windtunnel.analyze(wrong).verdict == "incomplete"
+    # the inner wall a solid of its own: the cavity's 38.3 g of PLA counted twice (the mesher keeps a polygon's area),
+    # where the union weighed the nose solid, once
+    cone = math.pi * 0.017 ** 2 * 0.102 / 3.0 * PLA
+    assert wrong.mesh.item.mass - hollow.mesh.item.mass == pytest.approx(2.0 * cone, rel=0.01)
