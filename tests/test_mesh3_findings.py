@@ -1,4 +1,5 @@
-"""Findings of the real-CAD-exports round (mesh3): a shelled nose's inner wall written outward weighed solid."""
+"""Findings of the real-CAD-exports round (mesh3): a shelled nose's inner wall written outward weighed solid; a
+real nose pulled a few mm off its tube read as a whole rocket."""
 from __future__ import annotations
 
 import math
@@ -10,6 +11,10 @@ import pytest
 import windtunnel
 from windtunnel import meshing
 
+ROOT = Path(__file__).resolve().parents[1]
+REAL = ROOT.parent / "shared" / "reference" / "realmesh"
+if not REAL.is_dir():
+    REAL = ROOT.parent.parent / "shared" / "reference" / "realmesh"
 PLA = 1240.0    # kg/m³ (materials.py)
 
 
@@ -53,3 +58,27 @@ def test_a_shelled_nose_whose_inner_wall_is_wound_outward_is_not_weighed_solid(t
     # where the union weighed the nose solid, once
     cone = math.pi * 0.017 ** 2 * 0.102 / 3.0 * PLA
     assert wrong.mesh.item.mass - hollow.mesh.item.mass == pytest.approx(2.0 * cone, rel=0.01)
+
+
+@pytest.mark.skipif(not REAL.is_dir(), reason="the real meshes are not here")
+@pytest.mark.parametrize("pulled", [6.0, 11.0])
+def test_a_real_nose_pulled_off_is_no_groove(tmp_path, pulled):
+    """dom_rocket_seated's nose pulled 6, 10, 11 or 13 mm off its payload tube (its 15 mm shoulder still in the
+    bore) read whole, STABLE, GO, where 5, 8 and 12 mm read exploded: at 6 and 10 the air outside the joint, least
+    at a ridge of the nose's base in 9 of 12 sectors, passed as a groove (a ring on a tapering face); at 11 and 13
+    a ridge 0.23 mm off in 4 sectors made the joint read touching. A part pulled off stands apart evenly: most of
+    the air outside it, in nearly every sector, is the pull's."""
+    import trimesh
+
+    mesh = trimesh.load(REAL / "dom_rocket_seated.stl")
+    parts = mesh.split(only_watertight=False)
+    nose = max(range(len(parts)), key=lambda i: parts[i].bounds[0][1])
+    parts[nose].apply_translation([0.0, pulled, 0.0])
+    path = tmp_path / "pulled.stl"
+    trimesh.util.concatenate(list(parts)).export(path)
+    rocket = windtunnel.load(path, material="PLA")
+    assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
+    (reason,) = rocket.incomplete
+    assert "a part pulled off the next" in reason
+    gap = float(reason.split("(")[1].split(" mm of air")[0])     # the pull and the fit's 0.25 mm
+    assert pulled <= gap <= pulled + 0.5, reason

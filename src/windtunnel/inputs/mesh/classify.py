@@ -62,6 +62,7 @@ JOINT_SIZE = 0.025    # m across: a seated joint's allowances (its faces touchin
                       # hold up to a body this wide and grow in proportion beyond it, as a rocket drawn or printed
                       # larger (scaled in CAD) does: EP-R1's seated nose base has 1.69 mm of air outside on its 25 mm
                       # (6.8 %), dom_rocket_seated's nose pulled 5 mm off 5.25 mm on 49.6 mm (10.6 %; relief 3.97 mm)
+EVEN = 0.85           # of the widest air outside a joint, its median in a sector where two faces stand apart evenly
 GROOVE = 2.0          # the air outside a joint this many times longer at its outer edge than at its inner, the faces
                       # touching inside: a groove between a part seated on the next and a surface tapering away (a
                       # retainer ring on a boattail's aft face), not the even air of a part pulled off
@@ -418,6 +419,9 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
         np.maximum.at(widest, sector, rows[out, 0])
         closest[~np.isfinite(closest)] = 0.0             # no air there
         gap, opening = float(np.sort(closest)[::-1][8]), float(np.sort(widest)[::-1][8])
+        even = _evenly_apart(rows[out, 0], sector, widest)
+        if gap <= CLEARANCE and even and opening > CLEARANCE:   # a ridge by the joint came closer in a few sectors
+            gap = opening
         if gap <= CLEARANCE:
             continue
         gap = float(closest[closest >= gap - CLEARANCE].min())    # the joint's closest, of the sectors it is in
@@ -434,7 +438,7 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
             if opening > touching:   # in place, but air the user sees: said (a nose 3 mm short of home was silent)
                 relieved.append((float(np.median(rows[near, 1])), opening))
             continue
-        if _seated_groove(rows, y, z, joint, gap, closest, widest):
+        if not even and _seated_groove(rows, y, z, joint, gap, closest, widest):
             continue
         found.append((float(np.median(rows[near, 1])), _all_round(rows[out, 0], sector, gap), seated))
     across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
@@ -453,6 +457,15 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
     return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
             f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
             f"showing; {allowed}); {ASSEMBLED_HINT}",)
+
+
+def _evenly_apart(air: np.ndarray, sector: np.ndarray, widest: np.ndarray) -> bool:
+    """Whether the air outside a joint (``air``, its rays' ``sector``) is mostly its widest in 9 of the 12 sectors
+    (a median at least EVEN of it): two faces standing apart evenly, a part pulled off (dom_rocket_seated's nose
+    6-13 mm off: 0.91-1.0), not a groove widening outward (a ring on a tapering boattail's face: 0.56-0.73), nor cut
+    short by a ridge or step of the faces, which comes closer only along a few rays (0.23 mm of 11 pulled)."""
+    even = [np.median(air[sector == k]) >= EVEN * widest[k] for k in range(12) if widest[k] > 0]
+    return int(np.count_nonzero(even)) >= 9
 
 
 def _all_round(air: np.ndarray, sector: np.ndarray, gap: float) -> float:
