@@ -1,5 +1,5 @@
 """Findings of the real-CAD-exports round (mesh3): a shelled nose's inner wall written outward weighed solid; a
-real nose pulled a few mm off its tube read as a whole rocket."""
+real nose pulled a few mm off its tube, and two rockets end to end, read as a whole rocket."""
 from __future__ import annotations
 
 import math
@@ -30,6 +30,12 @@ def _fin(roll: float) -> np.ndarray:
 
 
 def _shelled(path: Path, cavity: str) -> Path:
+    """``_rocket(cavity)`` written to ``path`` in mm."""
+    path.write_bytes(meshing.stl_bytes(_rocket(cavity) * 1000.0))
+    return path
+
+
+def _rocket(cavity: str) -> np.ndarray:
     """A 520 mm rocket (x from the tail, m) as separate shells: a solid cone nose 120 mm long, 40 mm wide, on a 1 mm
     tube 400 mm long, three fins; ``cavity`` "in" or "out": the nose shelled, its inner wall (a cone 17 mm × 102 mm
     from 3 mm above its base) a shell of its own wound inward (a cavity) or outward (as a shelled body's inner faces
@@ -40,8 +46,7 @@ def _shelled(path: Path, cavity: str) -> Path:
     if cavity:
         wall = meshing.revolve([0.403, 0.403, 0.505], [0.0, 0.017, 0.0], 48)
         parts.append(wall[:, ::-1] if cavity == "in" else wall)
-    path.write_bytes(meshing.stl_bytes(np.concatenate(parts) * 1000.0))
-    return path
+    return np.concatenate(parts)
 
 
 def test_a_shelled_nose_whose_inner_wall_is_wound_outward_is_not_weighed_solid(tmp_path):
@@ -82,3 +87,18 @@ def test_a_real_nose_pulled_off_is_no_groove(tmp_path, pulled):
     assert "a part pulled off the next" in reason
     gap = float(reason.split("(")[1].split(" mm of air")[0])     # the pull and the fit's 0.25 mm
     assert pulled <= gap <= pulled + 0.5, reason
+
+
+def test_two_rockets_end_to_end_are_no_rocket(tmp_path):
+    """Two copies nose to tail in one file, the second's nose tip at the first's tail (in its open bore), read as one
+    rocket twice as long with "canards?" (two EP-R1s: 815 mm, STABLE 1.72 cal): its outline narrowed to a couple of
+    mm across between them, which no rocket's body does. With a gap between them it was exploded; touching, too."""
+    one = _rocket("")
+    path = tmp_path / "two.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([one, one - np.array([0.520, 0.0, 0.0])]) * 1000.0))
+    rocket = windtunnel.load(path, units="mm", material="PLA")
+    assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
+    assert "the parts meet only near a point on the axis" in rocket.incomplete[0], rocket.incomplete
+    assert "at x = 520.0 mm" in rocket.incomplete[0], rocket.incomplete
+    assert windtunnel.analyze(rocket).verdict == "incomplete"
+

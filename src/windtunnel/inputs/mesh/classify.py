@@ -24,6 +24,8 @@ from .stages import stacked
 EXPORT_HINT = "export the whole assembled rocket as one file"
 ASSEMBLED_HINT = "export the assembled rocket (parts in place, touching) as one file"
 NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fins: a nose cone alone
+PINCH = 0.2           # of the widest radius: an outline narrowing below it between parts at least half as wide meets
+                      # only near a point on the axis (a nose tip on the next part's tail: two EP-R1s end to end, 9 %)
 NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
                       # percentile of the rays) is no body of revolution (a 12-sided facet export spreads 3 %,
                       # a hexagon 12 %, a square 33 %); the fins' rays are left out (four fins 2 mm thick on a
@@ -102,6 +104,21 @@ def _gaps(rec: Recognition, t: np.ndarray | None = None) -> list[tuple[float, fl
         exact.append((float(before.max()) - tip, float(after.min()) - tip) if len(before) and len(after)
                      else (a, b))
     return exact
+
+
+def _pinch(rec: Recognition) -> tuple[float, float] | None:
+    """(x from the nose tip, radius), m: the narrowest station, under PINCH of the widest radius, between the first
+    and the last stations at least half as wide as it: two parts meeting only near a point on the axis. A nose tip,
+    a probe or a plume at an end lies outside those stations; a gap (nothing on the axis) is ``_gaps``'."""
+    r = rec.radius
+    wide = np.flatnonzero(r >= 0.5 * float(r.max()))
+    if len(wide) < 2:
+        return None
+    between = np.arange(wide[0], wide[-1] + 1)
+    k = between[np.argmin(r[between])]
+    if r[k] >= PINCH * float(r.max()):
+        return None
+    return float(rec.stations.x[k] - rec.stations.x[0]), float(r[k])
 
 
 def _floating_fins(rec: Recognition) -> list[float]:
@@ -646,6 +663,13 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
                                                       float(rec.radius.max()), PLATE_STEP)
     if aid:     # a layer or two thick, between the stations end_plate reads: the fins were cut with it
         return Kind("whole" if nose else "part", "print aid", (aid,))
+    if (pinch := _pinch(rec)) is not None:   # no rocket's body narrows to a point between its nose and its tail
+        x, r = pinch
+        return Kind("exploded", "exploded assembly", (
+            f"an exploded assembly: the parts meet only near a point on the axis (the outline narrows to "
+            f"{2.0 * r * 1000:.2g} mm across at x = {x * 1000:.1f} mm, between parts "
+            f"{2.0 * float(rec.radius.max()) * 1000:.3g} mm wide: a nose tip against the next part's tail, two rockets "
+            f"end to end?); {ASSEMBLED_HINT}",))
     body = rec.body
     r_max = max(max(s.r_fore, s.r_aft) for s in body)
     unmeasured, width = _unmeasured_fins(rec)
