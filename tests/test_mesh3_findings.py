@@ -102,3 +102,16 @@ def test_two_rockets_end_to_end_are_no_rocket(tmp_path):
     assert "at x = 520.0 mm" in rocket.incomplete[0], rocket.incomplete
     assert windtunnel.analyze(rocket).verdict == "incomplete"
 
+
+def test_two_rockets_side_by_side_with_extras_name_the_mesh(tmp_path, run_cli):
+    """Two copies 300 mm apart with --with: "ep_extras.toml: mass[0].position: 120 mm is behind the rocket's aft end
+    (at 47.3 mm …)" blamed the extras file, right for the rocket; the mesh has no one axis (without --with: "not a
+    body of revolution … two bodies side by side?"), and that is the fault named."""
+    one = _rocket("")
+    path = tmp_path / "twins.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([one, one + np.array([0.0, 0.3, 0.0])]) * 1000.0))
+    extras = tmp_path / "extras.toml"
+    extras.write_text('units = { length = "mm", mass = "g" }\n[[mass]]\nname = "payload"\nmass = 8\nposition = 300\n')
+    code, _, err = run_cli("analyze", path, "--units", "mm", "--material", "PLA", "--with", extras)
+    assert code == 2 and f"{path}: not a body of revolution" in err, err
+    assert "two bodies side by side?" in err and "so the --with file does not fit it" in err, err

@@ -186,6 +186,8 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         if axis is not None and across:
             raise InputError(file, "--axis", f"{across[0][len('--axis '):]}; read so, the --with file does not fit "
                                              f"it ({exc})") from None
+        if bare.mesh.info.get("part") == mesh_classify.UNROUND:   # no one axis: its length along it is no rocket's
+            raise InputError(file, "", f"{bare.incomplete[0]}; so the --with file does not fit it ({exc})") from None
         _refuse_size(bare, read, units, file)
         raise
     _refuse_size(rocket, read, units, file)
