@@ -24,6 +24,8 @@ from .stages import stacked
 EXPORT_HINT = "export the whole assembled rocket as one file"
 ASSEMBLED_HINT = "export the assembled rocket (parts in place, touching) as one file"
 NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fins: a nose cone alone
+PINCH = 0.2           # of the widest radius: an outline narrowing below it between parts at least half as wide meets
+                      # only near a point on the axis (a nose tip on the next part's tail: two EP-R1s end to end, 9 %)
 NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
                       # percentile of the rays) is no body of revolution (a 12-sided facet export spreads 3 %,
                       # a hexagon 12 %, a square 33 %); the fins' rays are left out (four fins 2 mm thick on a
@@ -62,6 +64,7 @@ JOINT_SIZE = 0.025    # m across: a seated joint's allowances (its faces touchin
                       # hold up to a body this wide and grow in proportion beyond it, as a rocket drawn or printed
                       # larger (scaled in CAD) does: EP-R1's seated nose base has 1.69 mm of air outside on its 25 mm
                       # (6.8 %), dom_rocket_seated's nose pulled 5 mm off 5.25 mm on 49.6 mm (10.6 %; relief 3.97 mm)
+EVEN = 0.85           # of the widest air outside a joint, its median in a sector where two faces stand apart evenly
 GROOVE = 2.0          # the air outside a joint this many times longer at its outer edge than at its inner, the faces
                       # touching inside: a groove between a part seated on the next and a surface tapering away (a
                       # retainer ring on a boattail's aft face), not the even air of a part pulled off
@@ -101,6 +104,21 @@ def _gaps(rec: Recognition, t: np.ndarray | None = None) -> list[tuple[float, fl
         exact.append((float(before.max()) - tip, float(after.min()) - tip) if len(before) and len(after)
                      else (a, b))
     return exact
+
+
+def _pinch(rec: Recognition) -> tuple[float, float] | None:
+    """(x from the nose tip, radius), m: the narrowest station, under PINCH of the widest radius, between the first
+    and the last stations at least half as wide as it: two parts meeting only near a point on the axis. A nose tip,
+    a probe or a plume at an end lies outside those stations; a gap (nothing on the axis) is ``_gaps``'."""
+    r = rec.radius
+    wide = np.flatnonzero(r >= 0.5 * float(r.max()))
+    if len(wide) < 2:
+        return None
+    between = np.arange(wide[0], wide[-1] + 1)
+    k = between[np.argmin(r[between])]
+    if r[k] >= PINCH * float(r.max()):
+        return None
+    return float(rec.stations.x[k] - rec.stations.x[0]), float(r[k])
 
 
 def _floating_fins(rec: Recognition) -> list[float]:
@@ -233,47 +251,62 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: s
     copies = [s for s in enclosed
               if any(shells.shared(rays, s, o) > DOUBLED * volume[s] for o in enclosed
                      if o == s or abs(volume[o] / volume[s] - 1.0) <= TWIN)]
-    if not copies:
+    pair = _nested(label, t, rays, enclosed, copies, volume)
+    if not copies and pair is None:
         return ()
+    listed = copies or [pair[0]]      # (an inner wall alone: no copy of its size, the part around it thick)
     x = t[:, :, 0]
     said = []
-    for s in copies[:3]:
+    for s in listed[:3]:
         mine = label == s
         said.append(f"{float(x[mine].min()) / scale:.4g}–{float(x[mine].max()) / scale:.4g} {unit} from the nose, "
                     f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
-    more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
+    more = f", and {len(listed) - 3} more" if len(listed) > 3 else ""
     shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
     cause = ("a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in CAD and "
              "export again")
-    if (pair := _nested(label, t, rays, enclosed, copies, volume)) is not None:
+    if not copies:   # no copy: a part drawn solid inside one drawn solid is the other reading (weighed as their union)
+        cause = ("a part drawn solid inside another drawn solid (a weight in a solid nose) reads so too, its "
+                 "material taken for the other's: give --mass and --cg")
+    if pair is not None:
         inner, outer = (f"{float(x[label == k].min()) / scale:.4g}–{float(x[label == k].max()) / scale:.4g} {unit}"
                         for k in pair)
         cause = (f"the shell at {inner} lies wholly inside the one at {outer}: a hollow part's inner wall exported as "
                  "its own shell with its faces the wrong way (normals outward, a solid, not a cavity) reads so; flip "
                  "that wall's normals or export the part as one solid; else " + cause)
-    return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another "
+    return (f"{len(listed)} of the mesh's {shells_with_volume} shells occupy the same space as another "
             f"({'; '.join(said)}{more}): {cause}",)
 
 
 NESTED = 0.99   # of a shell's volume inside a bigger one: wholly inside it (the rays' cells blur its surface a little)
 WALL = 0.02     # of the inner shell's volume: the least the outer encloses beyond it (a copy re-exported differs less)
+FILLS = 0.4     # of the outer's solid on the rays through the inner: an inner wall, the part around it a wall thick (a
+                # 40 mm cone nose shelled 2.5 mm: 0.65; 5 mm: 0.5 by hand), not a part set deep into a bigger one
+                # drawn solid (a 60 mm shoulder in the Alpha's solid 270 mm body: 0.25)
 
 
 def _nested(label: np.ndarray, t: np.ndarray, rays, enclosed, copies, volume: np.ndarray) -> tuple[int, int] | None:
-    """(inner, outer): a shell of ``enclosed`` wholly inside one of ``copies`` (``doubled_shells``), both closed
-    and outward, the outer bigger by a wall and reaching beyond it along the axis and around it: the inner wall of a
-    hollow part written outward (a solid where its cavity is), not a copy of it. None: no such pair."""
+    """(inner, outer): a shell of ``enclosed`` wholly inside another (``doubled_shells``), both closed and outward,
+    the outer bigger by a wall and reaching beyond it along the axis and around it, and one of ``copies`` or
+    filled by it (FILLS, along the rays through it): the inner wall of a hollow part written outward (a solid where
+    its cavity is), not a copy of it. None: no such pair. (Only an outer among the copies was asked before: a nose
+    shelled 2.5 mm, its inner wall 61 % of its volume, was weighed solid as their union, GO for NO-GO.)"""
     from . import shells
 
-    def extent(k):
-        p = t[label == k].reshape(-1, 3)
-        return float(p[:, 0].min()), float(p[:, 0].max()), float(np.hypot(p[:, 1], p[:, 2]).max())
+    count = int(label.max()) + 1
+    p = np.asarray(t, dtype=np.float64)
+    lo, hi = np.full(count, np.inf), np.full(count, -np.inf)
+    np.minimum.at(lo, label, p[:, :, 0].min(axis=1))
+    np.maximum.at(hi, label, p[:, :, 0].max(axis=1))
+    reach = np.zeros(count)
+    np.maximum.at(reach, label, np.hypot(p[:, :, 1], p[:, :, 2]).max(axis=1))
     for s in enclosed:
-        for o in copies:
-            if o == s or volume[o] < (1.0 + WALL) * volume[s] or shells.shared(rays, s, o) < NESTED * volume[s]:
+        around = np.flatnonzero((lo <= lo[s]) & (hi >= hi[s]) & (reach > reach[s])
+                                & (volume >= (1.0 + WALL) * volume[s]))
+        for o in around:
+            if o == s or shells.shared(rays, s, o) < NESTED * volume[s]:
                 continue
-            (s0, s1, sr), (o0, o1, orad) = extent(s), extent(o)
-            if o0 <= s0 and s1 <= o1 and sr < orad:
+            if o in copies or shells.filled(rays, s, o) >= FILLS:
                 return int(s), int(o)
     return None
 
@@ -403,6 +436,9 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
         np.maximum.at(widest, sector, rows[out, 0])
         closest[~np.isfinite(closest)] = 0.0             # no air there
         gap, opening = float(np.sort(closest)[::-1][8]), float(np.sort(widest)[::-1][8])
+        even = _evenly_apart(rows[out, 0], sector, widest)
+        if gap <= CLEARANCE and even and opening > CLEARANCE:   # a ridge by the joint came closer in a few sectors
+            gap = opening
         if gap <= CLEARANCE:
             continue
         gap = float(closest[closest >= gap - CLEARANCE].min())    # the joint's closest, of the sectors it is in
@@ -419,7 +455,7 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
             if opening > touching:   # in place, but air the user sees: said (a nose 3 mm short of home was silent)
                 relieved.append((float(np.median(rows[near, 1])), opening))
             continue
-        if _seated_groove(rows, y, z, joint, gap, closest, widest):
+        if not even and _seated_groove(rows, y, z, joint, gap, closest, widest):
             continue
         found.append((float(np.median(rows[near, 1])), _all_round(rows[out, 0], sector, gap), seated))
     across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
@@ -438,6 +474,15 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
     return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
             f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
             f"showing; {allowed}); {ASSEMBLED_HINT}",)
+
+
+def _evenly_apart(air: np.ndarray, sector: np.ndarray, widest: np.ndarray) -> bool:
+    """Whether the air outside a joint (``air``, its rays' ``sector``) is mostly its widest in 9 of the 12 sectors
+    (a median at least EVEN of it): two faces standing apart evenly, a part pulled off (dom_rocket_seated's nose
+    6-13 mm off: 0.91-1.0), not a groove widening outward (a ring on a tapering boattail's face: 0.56-0.73), nor cut
+    short by a ridge or step of the faces, which comes closer only along a few rays (0.23 mm of 11 pulled)."""
+    even = [np.median(air[sector == k]) >= EVEN * widest[k] for k in range(12) if widest[k] > 0]
+    return int(np.count_nonzero(even)) >= 9
 
 
 def _all_round(air: np.ndarray, sector: np.ndarray, gap: float) -> float:
@@ -618,6 +663,13 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
                                                       float(rec.radius.max()), PLATE_STEP)
     if aid:     # a layer or two thick, between the stations end_plate reads: the fins were cut with it
         return Kind("whole" if nose else "part", "print aid", (aid,))
+    if (pinch := _pinch(rec)) is not None:   # no rocket's body narrows to a point between its nose and its tail
+        x, r = pinch
+        return Kind("exploded", "exploded assembly", (
+            f"an exploded assembly: the parts meet only near a point on the axis (the outline narrows to "
+            f"{2.0 * r * 1000:.2g} mm across at x = {x * 1000:.1f} mm, between parts "
+            f"{2.0 * float(rec.radius.max()) * 1000:.3g} mm wide: a nose tip against the next part's tail, two rockets "
+            f"end to end?); {ASSEMBLED_HINT}",))
     body = rec.body
     r_max = max(max(s.r_fore, s.r_aft) for s in body)
     unmeasured, width = _unmeasured_fins(rec)
