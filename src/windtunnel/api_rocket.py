@@ -141,10 +141,10 @@ def _fins(fins, where: str, file: str, body) -> None:
     for k, (x, y) in enumerate(points):
         _number(x, f"{at}.planform[{k}]", file, "x in m aft of the root's leading edge")
         _number(y, f"{at}.planform[{k}]", file, "y in m outward from the body's surface")
-    if not fins.span > 0 or not fins.root_chord > 0:
-        raise InputError(file, f"{at}.planform", "expected a root chord on y = 0 and a span outward from it (y > 0)")
+    if not fins.span > 0:   # (a root chord of 0, as a mesh's fins may be read, is the fins check's to fail)
+        raise InputError(file, f"{at}.planform", "expected a span outward from the root chord on y = 0 (y > 0)")
     _number(fins.x_root_le, f"{at}.x_root_le", file, "a position in m from the nose tip")
-    _number(fins.thickness, f"{at}.thickness", file, "a thickness in m", low=0.0, above=True)
+    _number(fins.thickness, f"{at}.thickness", file, "a thickness in m", low=0.0)   # (0: a mesh's, unmeasured)
     _number(fins.body_radius, f"{at}.body_radius", file, "a radius in m", low=0.0)
     for name in ("roll", "cant"):
         _number(getattr(fins, name), f"{at}.{name}", file, "an angle in radians")

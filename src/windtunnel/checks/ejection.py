@@ -167,7 +167,7 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
 
 
 def _charged(rocket) -> tuple[str, str]:
-    """(the motor's name without its delay, with the design's: "C6", "C6-5")."""
+    """(the motor's name without its delay, with the design's: "C6", "C6-5"; "C6" twice where it gives none)."""
     from ..inputs.motors import split_designation
     base = split_designation(rocket.motor.motor.designation)[0]
-    return base, f"{base}-{rocket.motor.delay:g}"
+    return base, base if rocket.motor.delay is None else f"{base}-{rocket.motor.delay:g}"
