@@ -3,6 +3,7 @@ no-go it is on a single stage; a streamer written wider than long is asked about
 verdict."""
 import json
 import math
+from pathlib import Path
 
 import pytest
 
@@ -129,3 +130,43 @@ def test_no_negative_ideal_delay_is_printed_beside_a_long_deployment_delay(write
     assert said in checks["ejection_delay"]["message"] and "ideal delay -" not in checks["ejection_delay"]["message"]
     out = run_cli("fly", path)[1]
     assert f"{-ideal:.2f} s after apogee" in out and "ideal -" not in out and "ideal delay -" not in out
+
+
+def test_an_export_keeps_the_streamer_question_open(write_design, run_cli, tmp_path):
+    """Old: export wrote the 50 × 600 mm strip's estimated C_D 0.4 as a given cd, so the copy read GO with a warning
+    where the original is INCOMPLETE ("swapped?"). Now the cd is left out (the copy estimates it again and asks);
+    an .ork's strip of another fabric, wider than long, is refused (its C_D would be written as a given)."""
+    wide = _alpha_streamer(write_design, 50, 600, "wide.toml")
+    copy = tmp_path / "copy.toml"
+    assert run_cli("export", wide, "-o", copy)[0] == 0
+    assert "\ncd =" not in copy.read_text().split("[recovery]")[1].split("[[")[0]
+    original, copied = analyzed(run_cli, wide)[0], analyzed(run_cli, copy)[0]
+    assert original["ready"] == copied["ready"] == "incomplete"
+
+    def turned(root):
+        _streamer("auto")(root)
+        strip = next(root.iter("streamer"))
+        strip.find("striplength").text, strip.find("stripwidth").text = "0.05", "0.6"
+    code, _, err = run_cli("export", _edited(tmp_path, turned, "auto.ork"), "-o", tmp_path / "ork.toml")
+    assert code == 2 and "are the two swapped?" in err and "Traceback" not in err
+
+
+def test_a_drogue_or_spent_stage_streamer_wider_than_long_is_asked_about(write_design, run_cli):
+    """Old: only the rocket's own streamer was asked. A two-stage booster's 40 × 600 mm streamer (no cd) and a
+    high-power drogue streamer of 4 × 60 in are asked too, each with its turned reading (v ∝ 1/√(C_D·S))."""
+    text = TWO_STAGE.read_text()
+    booster = '[stage.recovery]\nkind = "streamer"\nlength = 40\nwidth = 600\n\n[stage.motor]'
+    parts = text.rsplit("[stage.motor]", 1)
+    path = write_design(parts[0] + booster + parts[1], "booster.toml")
+    _, checks = analyzed(run_cli, path)
+    assert "are the two swapped?" in checks["spent_stage_2"]["message"]
+    text = (Path(__file__).parent / "data" / "stagedmotor" / "hpr_i600.toml").read_text()
+    assert '[[recovery]]\nkind = "parachute"\ndiameter = 24\n' in text
+    wide = text.replace('[[recovery]]\nkind = "parachute"\ndiameter = 24\n',
+                        '[[recovery]]\nkind = "streamer"\nlength = 4\nwidth = 60\n', 1)
+    _, checks = analyzed(run_cli, write_design(wide, "drogue.toml"))
+    right = analyzed(run_cli, write_design(wide.replace("length = 4\nwidth = 60", "length = 60\nwidth = 4", 1),
+                                           "right.toml"))[1]
+    message = checks["main_opening"]["message"]
+    assert "drogue streamer" in message and "are the two swapped?" in message
+    assert f"opens the main at {right['main_opening']['value']:.1f} m/s" in message

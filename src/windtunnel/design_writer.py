@@ -170,6 +170,22 @@ def _recovery_size(r) -> list[str]:
             f"width = {_num(r.width * MM)}"]
 
 
+def _recovery_cd(r, file: str) -> list[str]:
+    """The cd line of a device; none for a streamer whose C_D is OpenRocket's estimate on the design file's own
+    fabric (the copy estimates the same, and asks what the original asks of a strip written wider than long: a
+    written cd is a given one, never asked). On another fabric (an .ork's) the estimate is written, but not of a
+    strip wider than long: which way its C_D goes is the open question, not to be written as a given."""
+    from .inputs.design.mass_recovery_guides import STREAMER_MATERIAL
+    if r.kind == "streamer" and r.material and not r.together:
+        if math.isclose(r.material, STREAMER_MATERIAL):
+            return [f"# cd left out: {r.cd:.3g}, OpenRocket's estimate for its length, made again as it is read"]
+        if r.width > r.length:
+            raise InputError(file, f"{r.kind} {r.length * MM:g} x {r.width * MM:g} mm",
+                             "written wider than long with its C_D estimated from the length (cd auto): are the "
+                             "two swapped? Give its cd or set its length and width the right way round first")
+    return [f"cd = {_num(r.cd)}" + (f"   # {r.cd_said}" if r.cd_said else "")]
+
+
 def _beside(r, own: str) -> str:
     """The comment on a device written with those opening beside it; "" for one alone."""
     if not r.together:
@@ -226,7 +242,7 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
     for r in devices:   # a dual deploy's drogue and main as a [[recovery]] list
         out += [f"[[{prefix}recovery]]" if len(devices) > 1 else f"[{prefix}recovery]", f"kind = {_str(r.kind)}"]
         out += _recovery_size(r)
-        out += [f"cd = {_num(r.cd)}" + (f"   # {r.cd_said}" if r.cd_said else "")]
+        out += _recovery_cd(r, file)
         out += [f"deploy = {_str(r.deploy)}"] if r.deploy != "ejection" else []
         out += [f"deploy_altitude = \"{height_number(f'{r.deploy_altitude:.15g}')} m\""] \
             if r.deploy_altitude is not None else []

@@ -238,25 +238,49 @@ def cd_said(rec) -> str:
     return " ".join(f"Its {d.kind}'s C_D {d.cd:.3g} is {d.cd_said}." for d in (rec, *rec.together) if d.cd_said)
 
 
-def turned_streamer(rocket, rate: float) -> tuple[str, str] | None:
-    """(the status, the sentence) of the streamer ``rocket`` lands under at ``rate`` m/s read with its length and
-    width the other way round, where it is written wider than long and its C_D is OpenRocket's estimate, which the
-    length alone decides (Streamer.getComponentCD: the shorter the strip, the higher, up to 0.4): one written 50 mm
-    long and 600 mm wide took the 0.4 cap and landed the Alpha at 6.6 m/s, the 600 × 50 mm strip it describes
-    (0.079) at 14.8. A streamer is a long strip, so the swap is asked, the status being the turned reading's
-    landing's (descent_rate's limits). v ∝ 1/√(C_D·S) at one weight (memo eq. 26). None: no such streamer."""
-    from ..units import to
-    rec = rocket.recovery
+def turned_device(rec):
+    """``rec`` read with its length and width the other way round, at OpenRocket's estimate for that length: a
+    streamer written wider than long whose C_D is the estimate, which the length alone decides (Streamer.
+    getComponentCD: the shorter the strip, the higher, up to 0.4): one written 50 mm long and 600 mm wide took the
+    0.4 cap and landed the Alpha at 6.6 m/s, the 600 × 50 mm strip it describes (0.079) at 14.8. A streamer is a
+    long strip, so the swap is asked wherever one is flown (the rocket's, a drogue, a spent stage's). None: no such
+    streamer (a cd given is the same C_D·L·W either way)."""
     if rec is None or rec.kind != "streamer" or rec.width <= rec.length or not rec.material:
         return None
-    turned = replace(rec, length=rec.width, width=rec.length, cd=streamer_cd(rec.width, rec.material))
+    return replace(rec, length=rec.width, width=rec.length, cd=streamer_cd(rec.width, rec.material))
+
+
+def turned_question(rec, turned, unit: str, who: str, reads: str) -> str:
+    """The sentence asking whether ``rec`` (``who``: "streamer", "drogue streamer") has its length and width
+    swapped, ``reads`` what its ``turned`` reading gives ("lands it at 14.8 m/s")."""
+    from ..units import to
+    wide, long = f"{to(rec.width, unit):.4g} {unit}", f"{to(rec.length, unit):.4g} {unit}"
+    return (f"Its {who} is written {wide} wide and {long} long, but a streamer is a long strip: are the two swapped? "
+            f"Read as {wide} long, OpenRocket's estimate for it, {turned.cd:.3g}, {reads}.")
+
+
+def turned_streamer(rocket, rate: float) -> tuple[str, str] | None:
+    """(the status, the sentence) of the streamer ``rocket`` lands under at ``rate`` m/s read the other way round
+    (``turned_device``), the status being the turned reading's landing's (descent_rate's limits). v ∝ 1/√(C_D·S)
+    at one weight (memo eq. 26). None: no such streamer."""
+    rec = rocket.recovery
+    if (turned := turned_device(rec)) is None:
+        return None
     v = rate * math.sqrt(recovery_cds(rocket) / recovery_cds(replace(rocket, recovery=turned)))
-    u = rocket.length_unit
     status = "fail" if v > DESCENT_FAIL else "warn"
     hard = f", more than twice the {DESCENT_WARN:g} m/s that damages a model" if status == "fail" else ""
-    return status, (f"Its streamer is written {to(rec.width, u):.4g} {u} wide and {to(rec.length, u):.4g} {u} long, "
-                    f"but a streamer is a long strip: are the two swapped? Read as {to(rec.width, u):.4g} {u} long, "
-                    f"OpenRocket's estimate for it, {turned.cd:.3g}, lands it at {landing_text(v)} m/s{hard}.")
+    return status, turned_question(rec, turned, rocket.length_unit, "streamer", f"lands it at {landing_text(v)} m/s{hard}")
+
+
+def with_turned(check: Check, status: str, said: str) -> Check:
+    """``check`` with a ``turned_device`` question: a no-go as written stays one; where only the turned reading is,
+    ready is incomplete (``undecided``), that warning first on the ready line; else a warning."""
+    if check.status == "fail":
+        return replace(check, message=f"{check.message} {said}")
+    if status == "fail":
+        return replace(check, status="warn", undecided=True,
+                       message=f"One reading of the design is GO, the other NO-GO: {check.message} {said}")
+    return replace(check, status="warn", message=f"{check.message} {said}")
 
 
 def landing_text(rate: float) -> str:

@@ -2,17 +2,19 @@
 opening height, ejection delay, motor charge), one that cannot be flown, and ``fly``'s words of them."""
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 from ..flight.ejection import (as_flown, main_alone, main_never_opens, main_set_above, plugged_charge, plugged_fix,
                                unfired_main, untimed_charge, untimed_sentence)
+from ..flight.recovery import device_cds
 from ..flight.results import DEPLOYMENT_SPEED_WARNING, through_air
 from ..sentences import capitalised
 from .check import Check, _sentence
 from .safety import _lift_off_mass, high_power
 from .descent import (DESCENT_FAIL, DESCENT_GOAL, DESCENT_WARN, _descent, _devices, _opening, _opens, _sinking_speed,
                       cd_above_any, cd_said, drogue_cd_above_any, hard_landing, landing_text, opening_height,
-                      turned_streamer)
+                      turned_device, turned_question, turned_streamer, with_turned)
 from .sizes import _drogue_slip, _goal_parachute, _size_slip, _thin_air, size_check
 from .ejection import EJECTION_SLACK, _booster, _charged, _ejection_words, _ideal, _off, delay_not_made, live_charge
 
@@ -89,7 +91,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
     if (said := cd_said(rocket.recovery)) and out[-1].name == "descent_rate":
         out[-1] = replace(out[-1], message=f"{out[-1].message} {said}")
     if out[-1].name == "descent_rate" and (turned := turned_streamer(rocket, rate)) is not None:
-        out[-1] = _turned(out[-1], *turned)
+        out[-1] = with_turned(out[-1], *turned)
     if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
         return out
     # A drogue-less dual deploy falls free to its main; one set above the first event opens there at once
@@ -121,6 +123,12 @@ def _recovery(a, flight, rocket) -> list[Check]:
             judged = _opening(a, "main_opening", drogue_high[1], "", advice, rocket.recovery, unlit).status
             check = replace(check, status=judged if judged == "fail" else "warn",
                             message=f"{check.message} {drogue_high[0]}")
+        if not free_fall and (turned := turned_device(rocket.drogue)) is not None:
+            # a drogue streamer written wider than long: the main opens at its sinking speed, v ∝ 1/√(C_D·S)
+            v = main.airspeed * math.sqrt(device_cds(rocket.drogue) / device_cds(turned))
+            judged = _opening(a, "main_opening", v, "", advice, rocket.recovery, unlit).status
+            check = with_turned(check, judged, turned_question(rocket.drogue, turned, rocket.length_unit,
+                                                               "drogue streamer", f"opens the main at {_opens(v)} m/s"))
         if check.status != "pass" and not free_fall and not high and \
                 (slip := _drogue_slip(rocket, _sinking_speed(a), _thin_air(a))) is not None:
             # a drogue written in another unit than the file's: no-go, as a main's; units near (2.54×): warned
@@ -216,17 +224,6 @@ def _first_opening(rocket, high) -> str:
         return "The main deploys"
     devices = _devices(rocket.recovery)
     return capitalised(devices) + (" deploy" if devices.startswith("its ") else " deploys")
-
-
-def _turned(check: Check, status: str, said: str) -> Check:
-    """descent_rate with ``turned_streamer``'s question: a no-go as written stays one; where only the turned
-    reading is, ready is incomplete (``undecided``), that warning first on the ready line; else a warning."""
-    if check.status == "fail":
-        return replace(check, message=f"{check.message} {said}")
-    if status == "fail":
-        return replace(check, status="warn", undecided=True,
-                       message=f"One reading of the design is GO, the other NO-GO: {check.message} {said}")
-    return replace(check, status="warn", message=f"{check.message} {said}")
 
 
 def recovery_sayings(rocket, flight, high: bool, event: str | None = None, site: dict | None = None) -> list[str]:

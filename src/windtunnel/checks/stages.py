@@ -21,7 +21,8 @@ from ..plausibility.thickness import SHELL_LIMIT, solid_shells
 from .check import Check, _cal, _of_finding, _ordered, _sentence
 from .margins import _edge_bounded, _fins_at_speed, static_margins
 from .climb import THRUST_TO_WEIGHT_WARN
-from .descent import DESCENT_FAIL, DESCENT_WARN, _opening, _opens, cd_above_any, landing_text, opening_height
+from .descent import (DESCENT_FAIL, DESCENT_WARN, _opening, _opens, cd_above_any, landing_text, opening_height,
+                      turned_device, turned_question, with_turned)
 
 
 def with_configurations(analysis, configs):
@@ -372,6 +373,19 @@ def _spent_recovery(a, name: str, who: str, how, fast: float, air: str, part=Non
     # (a spent stage flies in the staged flight, not the stack's own: a parachute past 50 m/s is a no-go, README)
     opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None, device, False)
     if _WORSE[opening.status] >= _WORSE[landing.status] and opening.status != "pass":
-        return replace(opening, message=f"{opening.message} {landing.message.replace(who, 'It', 1)}")
+        return _turned_spent(replace(opening, message=f"{opening.message} {landing.message.replace(who, 'It', 1)}"),
+                             part, land)
     also = _opening(a, name, fast, f"Its recovery opens at {_opens(fast)} m/s{air}", None, device, False).message
-    return replace(landing, message=f"{landing.message} {also}")
+    return _turned_spent(replace(landing, message=f"{landing.message} {also}"), part, land)
+
+
+def _turned_spent(check: Check, part, land: float) -> Check:
+    """``check`` asking of a spent stage's streamer written wider than long (``turned_device``) whether the two are
+    swapped, its landing read so (v ∝ 1/√(C_D·S), memo eq. 26) judged by ``spent_landing``'s limits."""
+    from ..flight.recovery import recovery_cds
+    if part is None or (turned := turned_device(part.recovery)) is None:
+        return check
+    v = land * math.sqrt(recovery_cds(part) / recovery_cds(replace(part, recovery=turned)))
+    status = "fail" if v > DESCENT_FAIL else "warn"
+    return with_turned(check, status, turned_question(part.recovery, turned, part.length_unit, "streamer",
+                                                      f"lands it at {landing_text(v)} m/s"))
