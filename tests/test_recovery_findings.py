@@ -170,3 +170,21 @@ def test_a_drogue_or_spent_stage_streamer_wider_than_long_is_asked_about(write_d
     message = checks["main_opening"]["message"]
     assert "drogue streamer" in message and "are the two swapped?" in message
     assert f"opens the main at {right['main_opening']['value']:.1f} m/s" in message
+
+
+def test_an_ork_drogue_larger_than_its_main_flies_both_and_is_asked(tmp_path, run_cli):
+    """Old: the two-stage .ork with its 914 mm main and 305 mm drogue exchanged flew the big one from apogee
+    ("descent uses 'Sustainer Drogue'"), the main dropped, GO unasked. Now the device at an altitude is the main, as a
+    design file's, both are flown and the swap is asked (checks/sizes.swapped_roles), in analyze and fly."""
+    import xml.etree.ElementTree as ET
+    from windtunnel.inputs.ork import container
+    root = container.parse(Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork")
+    chutes = {p.find("name").text: p for p in root.iter("parachute")}
+    main, drogue = chutes["Sustainer Main"].find("diameter"), chutes["Sustainer Drogue"].find("diameter")
+    main.text, drogue.text = drogue.text, main.text
+    path = tmp_path / "swapped.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    _, checks = analyzed(run_cli, path)
+    assert checks["main_opening"]["status"] != "fail" and "152 m" in checks["main_opening"]["message"]
+    assert checks["descent_rate"]["status"] == "warn" and "are their sizes swapped?" in checks["descent_rate"]["message"]
+    assert "are their sizes swapped?" in run_cli("fly", path)[1]

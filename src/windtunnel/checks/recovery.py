@@ -15,7 +15,7 @@ from .safety import _lift_off_mass, high_power
 from .descent import (DESCENT_FAIL, DESCENT_GOAL, DESCENT_WARN, _descent, _devices, _opening, _opens, _sinking_speed,
                       cd_above_any, cd_said, drogue_cd_above_any, hard_landing, landing_text, opening_height,
                       turned_device, turned_question, turned_streamer, with_turned)
-from .sizes import _drogue_slip, _goal_parachute, _size_slip, _thin_air, size_check
+from .sizes import _drogue_slip, _goal_parachute, _size_slip, _thin_air, size_check, swapped_roles
 from .ejection import EJECTION_SLACK, _booster, _charged, _ejection_words, _ideal, _off, delay_not_made, live_charge
 
 
@@ -88,6 +88,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
     else:
         out.append(_descent("pass", rate,
                             lambda: f"It lands at {landing_text(rate)} m/s under {_devices(rocket.recovery)}."))
+    if out[-1].name == "descent_rate" and out[-1].status == "pass" and (roles := swapped_roles(rocket)) is not None:
+        out[-1] = replace(out[-1], status="warn", message=f"{out[-1].message} {roles}")
     if (said := cd_said(rocket.recovery)) and out[-1].name == "descent_rate":
         out[-1] = replace(out[-1], message=f"{out[-1].message} {said}")
     if out[-1].name == "descent_rate" and (turned := turned_streamer(rocket, rate)) is not None:
@@ -244,6 +246,8 @@ def recovery_sayings(rocket, flight, high: bool, event: str | None = None, site:
     landing = [as_fly_says(sized)] if sized else [hard] if (hard := hard_landing(rocket, flight)) else []
     if flight.ejection is not None and (turned := turned_streamer(rocket, flight.descent_rate)) is not None:
         landing.append(turned[1] + (" (analyze: incomplete)" if turned[0] == "fail" else ""))
+    if (roles := swapped_roles(rocket)) is not None and not any("are their sizes swapped?" in w for w in landing):
+        landing.append(roles)   # (as descent_rate asks it)
     # a C_D the file did not give, as descent_rate says it (an .ork's estimate is said on loading, a warning)
     assumed = cd_said(rocket.recovery) if flight.ejection is not None and not rocket.source.lower().endswith(
         ".ork") else ""

@@ -133,9 +133,7 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
         f"{_sized(main, u)} {main.kind}"
     if swapped and not fits and at_sea <= DESCENT_FAIL:   # their sum lands it near right: their order is the slip
         # (ratio 1: no unit apart; as near units, warned)
-        return (f"{_landing_words(rate, at_sea * thin, under, memo)}: the drogue is larger than the main: are their "
-                f"sizes swapped? The drogue opens first and should be the smaller (a main's canopy from apogee "
-                f"drifts far)."), 1.0
+        return f"{_landing_words(rate, at_sea * thin, under, memo)}: {SWAPPED_ROLES}", 1.0
     if not fits:
         return None
     _, role, other, landing, ratio = min(fits)
@@ -185,6 +183,22 @@ def _sized(device, u: str) -> str:
     """"a 0.45 mm", "an 8 mm": the article and the device's size as the file writes it."""
     size = _size_in(device, u)
     return f"{_article(size)} {size} {u}"
+
+
+SWAPPED_ROLES = ("the drogue is larger than the main: are their sizes swapped? The drogue opens first and should be "
+                 "the smaller (a main's canopy from apogee drifts far).")
+
+
+def swapped_roles(rocket) -> str | None:
+    """The question of a dual deploy whose drogue (the first to open, of a design file's [[recovery]] or an .ork's
+    device at an event before the main's altitude: one rule for both) has more drag area than its main of the same
+    kind, asked even where the two together land it within the limits (``_size_slip`` asks it of a landing too fast,
+    beside its unit readings); None otherwise."""
+    main, drogue = rocket.recovery, rocket.drogue
+    if drogue is None or main is None or drogue.kind != main.kind or device_cds(drogue) <= device_cds(main):
+        return None
+    u = written_unit(rocket) if written_unit(rocket) in units.LENGTH else rocket.length_unit   # (an .ork's: none)
+    return f"With {_sized(drogue, u)} drogue and {_sized(main, u)} main, {SWAPPED_ROLES}"
 
 
 def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:

@@ -129,8 +129,8 @@ def _deploy_event(m, source, name: str, stage_index: int) -> str:
 
 def choose_recovery(m) -> tuple[Recovery | None, Recovery | None, tuple]:
     """(what brings the nose section down, the drogue before it, ``Rocket.recovery_choices``): the top stage's
-    largest parachute (or streamer); when that one opens at an altitude on the way down, the largest of the others
-    opens first. The others of its stage that open with either, at its event and delay, are flown beside it
+    largest parachute (or streamer) opening at an altitude on the way down (the main), the largest of the others
+    opening first (its drogue); with none at an altitude, its largest. The others of its stage that open with either, at its event and delay, are flown beside it
     (``Recovery.together``: two parachutes at the ejection, their drag areas adding, as OpenRocket flies every
     deployed device). Devices at the motor's ejection beside others at apogee: the choice with a charge, and the
     one without (a plugged motor's, the apogee devices'), for the motor flown to decide."""
@@ -157,7 +157,11 @@ def _choose(m, mine) -> tuple:
     the top stage): ``choose_recovery``'s rule."""
     def largest(devices):
         return max(devices, key=lambda rn: (rn[0].kind == "parachute", rn[0].diameter, rn[0].length))
-    rec, name = largest(mine)
+    # By role, as a design file's [[recovery]] (inputs/design/assembly._recoveries): the one at an altitude on the way
+    # down is the main, whatever its size, and the first to open its drogue; a drogue larger than its main is then
+    # asked "swapped?" (checks/sizes), where keeping the largest flew the big one from apogee and dropped the main.
+    mains = [(r, n) for r, n in mine if r.deploy == "altitude"]
+    rec, name = largest(mains or mine)
     drogue = drogue_name = None
     first = [(r, n) for r, n in mine if r.deploy != "altitude"]
     if rec.deploy == "altitude" and first:
