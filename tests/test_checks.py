@@ -307,7 +307,7 @@ def test_no_recovery_device_fails(run_cli, write_design):
 def test_a_parachute_ten_times_its_size_warns_of_the_drift(run_cli, write_design):
     """3000 for 300 mm: it landed at 0.3 m/s, "pass", a drift of kilometres in a breeze. The descent goes as
     1/D (memo eq. 26): ten times the canopy, a tenth of the 3.0 m/s; the drift is the fall's time in the safety
-    code's 20 mph."""
+    code's 20 mph (at 10 m, on the flights' wind profile)."""
     _, checks = run(run_cli, write_design, variant("diameter = 300", "diameter = 3000"))
     slow = checks["descent_rate"]
     assert slow["status"] == "warn" and slow["limit"] == 1.5 and slow["comparison"] == "at_least"
@@ -315,7 +315,14 @@ def test_a_parachute_ten_times_its_size_warns_of_the_drift(run_cli, write_design
     assert slow["value"] == pytest.approx(normal["descent_rate"]["value"] / 10, rel=0.02)
     apogee = float(slow["message"].split("from its ")[1].split(" m apogee")[0])
     drift = float(slow["message"].split("drifts about ")[1].split(" km")[0])
-    assert drift == pytest.approx(apogee / slow["value"] * 20 * 0.44704 / 1000, abs=0.06)
+    u10, p = 20 * 0.44704, 1 / 7   # on the flights' power-law profile (flight/wind.py), held above 274 m
+
+    def u(z):
+        return u10 * (min(max(z, 0.5), 274.0) / 10.0) ** p
+    top = min(apogee, 274.0)
+    lifted = 0.5 * u(0.5) + u10 * 10 / (1 + p) * ((top / 10) ** (1 + p) - 0.05 ** (1 + p)) \
+        + max(apogee - 274, 0) * u(274)
+    assert drift == pytest.approx(lifted / slow["value"] / 1000, abs=0.06)
     assert f"a {3000 * slow['value'] / 4.5:.4g} mm parachute gives 4.5 m/s" in slow["message"]   # D ∝ 1/V
 
 

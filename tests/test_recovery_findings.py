@@ -188,3 +188,26 @@ def test_an_ork_drogue_larger_than_its_main_flies_both_and_is_asked(tmp_path, ru
     assert checks["main_opening"]["status"] != "fail" and "152 m" in checks["main_opening"]["message"]
     assert checks["descent_rate"]["status"] == "warn" and "are their sizes swapped?" in checks["descent_rate"]["message"]
     assert "are their sizes swapped?" in run_cli("fly", path)[1]
+
+
+
+def test_the_20_mph_drift_is_on_the_flights_wind_profile(write_design, run_cli):
+    """Old: "drifts about 7.2 km in a 20 mph wind" from 368 m at 0.46 m/s (the Alpha under a 2 m canopy), a uniform
+    wind (apogee / rate × 8.94); the flights' 1/7 power law (held below 0.5 m and above 274 m) gives ∫U dz / rate,
+    about 10.5 km, by hand here."""
+    import re
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert ALPHA_CHUTE in text
+    big = ALPHA_CHUTE.replace("diameter = 300 ", "diameter = 2000")
+    path = write_design(text.replace(ALPHA_CHUTE, big), "big.toml")
+    _, checks = analyzed(run_cli, path)
+    check = checks["descent_rate"]
+    top = float(re.search(r"from its (\d+) m apogee", check["message"]).group(1))
+    u10, p = 20 * 0.44704, 1 / 7
+
+    def u(z):
+        return u10 * (min(max(z, 0.5), 274.0) / 10.0) ** p
+    hand = 0.5 * u(0.5) + u10 * 10 / (1 + p) * ((274 / 10) ** (1 + p) - (0.5 / 10) ** (1 + p)) + (top - 274) * u(274)
+    said = float(re.search(r"drifts about ([\d.]+) km in a 20 mph wind", check["message"]).group(1))
+    assert said == pytest.approx(hand / check["value"] / 1000, abs=0.06), check["message"]
+    assert "growing with height" in check["message"]

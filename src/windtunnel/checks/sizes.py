@@ -42,12 +42,30 @@ def size_check(rocket, flight, low, site: dict | None, burnout_mass: float) -> C
         return _descent("warn" if slip[1] < 5.0 and rate <= 2.0 * DESCENT_WARN else "fail", rate, slip[0])
     if opens_low or rate >= DESCENT_FLOAT or nominal_cd_above_any_canopy(rocket.recovery, rate) is not None:
         return None   # (judged by the opening, the speed, or the cd no canopy has)
-    drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND
+    drift, profile = _drift_in(flight, rate, SAFETY_CODE_WIND)
     return Check("descent_rate", "warn", f"{landing_text(rate)} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate, DESCENT_FLOAT,
                  "m/s", f"It lands at {landing_text(rate)} m/s under the parachute: from its "
-                 f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a 20 mph wind; "
+                 f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a 20 mph wind "
+                 f"({profile}); "
                  f"{_parachute_for(rocket, burnout_mass, site, rate)} gives {DESCENT_GOAL:g} m/s (check its size).",
                  "at_least")
+
+
+def _drift_in(flight, rate: float, speed: float) -> tuple[float, str]:
+    """(m, the words of its wind) the rocket drifts sinking at ``rate`` from its apogee in a wind of ``speed`` m/s
+    at 10 m on the profile its flights fly (flight/wind.py: the 1/7 power law, Hellmann, held above 274 m, ASCE 7-16
+    exposure C; the flight's own where it flew in one): ∫U(z)dz / rate, the wind above 10 m stronger than at it (a
+    uniform 20 mph gave 7.2 km from 368 m at 0.5 m/s for the profile's 10.5)."""
+    import numpy as np
+    from ..flight.wind import Wind
+    profile = flight.wind.profile if flight.wind is not None else Wind().profile
+    wind = Wind(speed=speed, profile=profile)
+    z = np.linspace(0.0, max(flight.apogee.altitude, 0.0), 201)
+    u = wind.mean_speed_array(z)
+    drift = float(np.sum((u[1:] + u[:-1]) / 2 * np.diff(z))) / rate
+    words = "the same at every height" if profile == "uniform" else \
+        f"at 10 m, growing with height on the {profile}-law profile the flights use"
+    return drift, words
 
 
 def _thin_air(a) -> float:
