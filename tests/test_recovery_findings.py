@@ -186,7 +186,8 @@ def test_an_ork_drogue_larger_than_its_main_flies_both_and_is_asked(tmp_path, ru
     path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
     _, checks = analyzed(run_cli, path)
     assert checks["main_opening"]["status"] != "fail" and "152 m" in checks["main_opening"]["message"]
-    assert checks["descent_rate"]["status"] == "warn" and "are their sizes swapped?" in checks["descent_rate"]["message"]
+    descent = checks["descent_rate"]
+    assert descent["status"] == "warn" and "are their sizes swapped?" in descent["message"]
     assert "are their sizes swapped?" in run_cli("fly", path)[1]
 
 

@@ -269,7 +269,8 @@ def turned_streamer(rocket, rate: float) -> tuple[str, str] | None:
     v = rate * math.sqrt(recovery_cds(rocket) / recovery_cds(replace(rocket, recovery=turned)))
     status = "fail" if v > DESCENT_FAIL else "warn"
     hard = f", more than twice the {DESCENT_WARN:g} m/s that damages a model" if status == "fail" else ""
-    return status, turned_question(rec, turned, rocket.length_unit, "streamer", f"lands it at {landing_text(v)} m/s{hard}")
+    reads = f"lands it at {landing_text(v)} m/s{hard}"
+    return status, turned_question(rec, turned, rocket.length_unit, "streamer", reads)
 
 
 def with_turned(check: Check, status: str, said: str) -> Check:

@@ -130,7 +130,8 @@ def _deploy_event(m, source, name: str, stage_index: int) -> str:
 def choose_recovery(m) -> tuple[Recovery | None, Recovery | None, tuple]:
     """(what brings the nose section down, the drogue before it, ``Rocket.recovery_choices``): the top stage's
     largest parachute (or streamer) opening at an altitude on the way down (the main), the largest of the others
-    opening first (its drogue); with none at an altitude, its largest. The others of its stage that open with either, at its event and delay, are flown beside it
+    opening first (its drogue); with none at an altitude, its largest. The others of its stage that open with
+    either, at its event and delay, are flown beside it
     (``Recovery.together``: two parachutes at the ejection, their drag areas adding, as OpenRocket flies every
     deployed device). Devices at the motor's ejection beside others at apogee: the choice with a charge, and the
     one without (a plugged motor's, the apogee devices'), for the motor flown to decide."""
