@@ -212,3 +212,16 @@ def test_the_20_mph_drift_is_on_the_flights_wind_profile(write_design, run_cli):
     said = float(re.search(r"drifts about ([\d.]+) km in a 20 mph wind", check["message"]).group(1))
     assert said == pytest.approx(hand / check["value"] / 1000, abs=0.06), check["message"]
     assert "growing with height" in check["message"]
+
+
+def test_a_design_with_no_mass_for_its_parachute_says_it_flies_weightless(write_design, run_cli):
+    """Old: the Alpha without its [[mass]] parachute 8 g flew the canopy weightless (2.6 m/s for 3.04) unsaid: a
+    design file's [recovery] carries no mass. The mass budget says it now; with the [[mass]] given, nothing."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    block = text[text.index("[[mass]]"):]
+    block = block[:block.index("\n\n") + 2]
+    assert text.count("[[mass]]") == 1 and "parachute" in block
+    path = write_design(text.replace(block, ""), "nomass.toml")
+    out = run_cli("analyze", path)[1]
+    assert "its parachute is flown weightless" in out
+    assert "weightless" not in run_cli("analyze", EXAMPLES / "alpha.toml")[1]

@@ -157,7 +157,7 @@ def _tables(a: Analysis) -> list[str]:
     if movers:   # an .ork's override moved these parts' CGs alike: one may read past its own part's ends
         by_mass = {moved_by(p.source) for p, _ in pairs if moved_by_mass(p.source)}
         lines.append(f"  * {printable(moved_note(movers, by_mass), 600)}")
-    lines += _spans(r, ld)
+    lines += _spans(r, ld) + _weightless_recovery(r)
     lines.append("")
     if r.cp_assessed:   # the aerodynamics is whole (complete, or incomplete in its mass alone)
         lines += [f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
@@ -206,6 +206,19 @@ def _tables(a: Analysis) -> list[str]:
             lines.append(f"  {c.name:<18}{c.status.upper() if c.status == 'fail' else c.status:<8}{c.value:>11}  "
                          f"{c.limit:<{width}}{c.message}")
     return lines
+
+
+def _weightless_recovery(r) -> list[str]:
+    """The mass budget's word on a recovery device that weighs nothing: a design file's [recovery] has no mass of its
+    own (an .ork weighs its canopy from its material), so with no [[mass]] at all the parachute is flown weightless
+    (the Alpha's 8 g left out: 2.6 m/s for 3.04, its margin 1.03 cal). With any [[mass]] it may be among them:
+    nothing is said (which one is not told by its name)."""
+    devices = [d for d in (r.recovery, r.drogue) if d is not None]
+    if not devices or r.masses or r.source.lower().endswith(".ork"):
+        return []
+    kinds = " and ".join(dict.fromkeys(d.kind for d in devices))
+    return [f"  warning: no [[mass]] is given and a design file's [recovery] weighs nothing of its own: its {kinds} "
+            "is flown weightless (give it as a [[mass]] with its position)"]
 
 
 def _spans(r, digits: int) -> list[str]:
