@@ -3,6 +3,7 @@ no-go it is on a single stage; a streamer written wider than long is asked about
 verdict."""
 import json
 import math
+from pathlib import Path
 
 import pytest
 
@@ -129,3 +130,98 @@ def test_no_negative_ideal_delay_is_printed_beside_a_long_deployment_delay(write
     assert said in checks["ejection_delay"]["message"] and "ideal delay -" not in checks["ejection_delay"]["message"]
     out = run_cli("fly", path)[1]
     assert f"{-ideal:.2f} s after apogee" in out and "ideal -" not in out and "ideal delay -" not in out
+
+
+def test_an_export_keeps_the_streamer_question_open(write_design, run_cli, tmp_path):
+    """Old: export wrote the 50 × 600 mm strip's estimated C_D 0.4 as a given cd, so the copy read GO with a warning
+    where the original is INCOMPLETE ("swapped?"). Now the cd is left out (the copy estimates it again and asks);
+    an .ork's strip of another fabric, wider than long, is refused (its C_D would be written as a given)."""
+    wide = _alpha_streamer(write_design, 50, 600, "wide.toml")
+    copy = tmp_path / "copy.toml"
+    assert run_cli("export", wide, "-o", copy)[0] == 0
+    assert "\ncd =" not in copy.read_text().split("[recovery]")[1].split("[[")[0]
+    original, copied = analyzed(run_cli, wide)[0], analyzed(run_cli, copy)[0]
+    assert original["ready"] == copied["ready"] == "incomplete"
+
+    def turned(root):
+        _streamer("auto")(root)
+        strip = next(root.iter("streamer"))
+        strip.find("striplength").text, strip.find("stripwidth").text = "0.05", "0.6"
+    code, _, err = run_cli("export", _edited(tmp_path, turned, "auto.ork"), "-o", tmp_path / "ork.toml")
+    assert code == 2 and "are the two swapped?" in err and "Traceback" not in err
+
+
+def test_a_drogue_or_spent_stage_streamer_wider_than_long_is_asked_about(write_design, run_cli):
+    """Old: only the rocket's own streamer was asked. A two-stage booster's 40 × 600 mm streamer (no cd) and a
+    high-power drogue streamer of 4 × 60 in are asked too, each with its turned reading (v ∝ 1/√(C_D·S))."""
+    text = TWO_STAGE.read_text()
+    booster = '[stage.recovery]\nkind = "streamer"\nlength = 40\nwidth = 600\n\n[stage.motor]'
+    parts = text.rsplit("[stage.motor]", 1)
+    path = write_design(parts[0] + booster + parts[1], "booster.toml")
+    _, checks = analyzed(run_cli, path)
+    assert "are the two swapped?" in checks["spent_stage_2"]["message"]
+    text = (Path(__file__).parent / "data" / "stagedmotor" / "hpr_i600.toml").read_text()
+    assert '[[recovery]]\nkind = "parachute"\ndiameter = 24\n' in text
+    wide = text.replace('[[recovery]]\nkind = "parachute"\ndiameter = 24\n',
+                        '[[recovery]]\nkind = "streamer"\nlength = 4\nwidth = 60\n', 1)
+    _, checks = analyzed(run_cli, write_design(wide, "drogue.toml"))
+    right = analyzed(run_cli, write_design(wide.replace("length = 4\nwidth = 60", "length = 60\nwidth = 4", 1),
+                                           "right.toml"))[1]
+    message = checks["main_opening"]["message"]
+    assert "drogue streamer" in message and "are the two swapped?" in message
+    assert f"opens the main at {right['main_opening']['value']:.1f} m/s" in message
+
+
+def test_an_ork_drogue_larger_than_its_main_flies_both_and_is_asked(tmp_path, run_cli):
+    """Old: the two-stage .ork with its 914 mm main and 305 mm drogue exchanged flew the big one from apogee
+    ("descent uses 'Sustainer Drogue'"), the main dropped, GO unasked. Now the device at an altitude is the main, as a
+    design file's, both are flown and the swap is asked (checks/sizes.swapped_roles), in analyze and fly."""
+    import xml.etree.ElementTree as ET
+    from windtunnel.inputs.ork import container
+    root = container.parse(Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork")
+    chutes = {p.find("name").text: p for p in root.iter("parachute")}
+    main, drogue = chutes["Sustainer Main"].find("diameter"), chutes["Sustainer Drogue"].find("diameter")
+    main.text, drogue.text = drogue.text, main.text
+    path = tmp_path / "swapped.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    _, checks = analyzed(run_cli, path)
+    assert checks["main_opening"]["status"] != "fail" and "152 m" in checks["main_opening"]["message"]
+    descent = checks["descent_rate"]
+    assert descent["status"] == "warn" and "are their sizes swapped?" in descent["message"]
+    assert "are their sizes swapped?" in run_cli("fly", path)[1]
+
+
+
+def test_the_20_mph_drift_is_on_the_flights_wind_profile(write_design, run_cli):
+    """Old: "drifts about 7.2 km in a 20 mph wind" from 368 m at 0.46 m/s (the Alpha under a 2 m canopy), a uniform
+    wind (apogee / rate × 8.94); the flights' 1/7 power law (held below 0.5 m and above 274 m) gives ∫U dz / rate,
+    about 10.5 km, by hand here."""
+    import re
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert ALPHA_CHUTE in text
+    big = ALPHA_CHUTE.replace("diameter = 300 ", "diameter = 2000")
+    path = write_design(text.replace(ALPHA_CHUTE, big), "big.toml")
+    _, checks = analyzed(run_cli, path)
+    check = checks["descent_rate"]
+    top = float(re.search(r"from its (\d+) m apogee", check["message"]).group(1))
+    u10, p = 20 * 0.44704, 1 / 7
+
+    def u(z):
+        return u10 * (min(max(z, 0.5), 274.0) / 10.0) ** p
+    hand = 0.5 * u(0.5) + u10 * 10 / (1 + p) * ((274 / 10) ** (1 + p) - (0.5 / 10) ** (1 + p)) + (top - 274) * u(274)
+    said = float(re.search(r"drifts about ([\d.]+) km in a 20 mph wind", check["message"]).group(1))
+    assert said == pytest.approx(hand / check["value"] / 1000, abs=0.06), check["message"]
+    assert "growing with height" in check["message"]
+
+
+def test_a_design_with_no_mass_for_its_parachute_says_it_flies_weightless(write_design, run_cli):
+    """Old: the Alpha without its [[mass]] parachute 8 g flew the canopy weightless (2.6 m/s for 3.04) unsaid: a
+    design file's [recovery] carries no mass. The mass budget says it now; with the [[mass]] given, nothing."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    block = text[text.index("[[mass]]"):]
+    block = block[:block.index("\n\n") + 2]
+    assert text.count("[[mass]]") == 1 and "parachute" in block
+    path = write_design(text.replace(block, ""), "nomass.toml")
+    out = run_cli("analyze", path)[1]
+    assert "its parachute is flown weightless" in out
+    assert "weightless" not in run_cli("analyze", EXAMPLES / "alpha.toml")[1]
