@@ -117,14 +117,12 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
 
 @_named_options
 def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None):
-    """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads, its ``mach``
-    checked as --mach is (the ``windtunnel.pivot`` module's call)."""
-    from .api_args import coefficients as held, pivot_grid
-    from .api_launch import number
+    """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads (the ``windtunnel.pivot``
+    module's call): ``alpha`` in radians, ``displacements`` in degrees; ``run`` holds each argument."""
+    from .model import Rocket
     from .pivot import run
-    mach = number(mach, "mach", "mach")
-    rocket = _rocket(design)
-    return run(rocket, *pivot_grid(rocket, alpha, pivots, displacements), mach, held(coefficients))
+    return run(design if isinstance(design, Rocket) else _rocket(design), alpha, pivots, displacements, mach,
+               coefficients)
 
 
 def fly(design, launch=None, method: str = "rigid", **options):
@@ -297,7 +295,7 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
         >>> windtunnel.demo("examples/alpha.toml", "pivot.gif").outcomes
         ('returns', 'holds', 'points downstream')
     """
-    from .pivot import run
+    from .pivot import experiment as run
     from .present import animate
     from .refusals import no_body, no_swing, refuse
 

@@ -172,10 +172,15 @@ def pivot_grid(rocket, alpha, pivots, displacements):
         alpha = _numbers(alpha, "alpha", "angles of attack in radians")
         limits.check_count("alpha_angles", alpha.size, "", "alpha")
         degrees = np.degrees(alpha)
-        if alpha.size < 2 or degrees[0] != 0 or np.any(np.diff(degrees) <= 0) or \
+        # a grid of whole numbers (steps of 57°) or past π/2 is one in degrees: [0, 1, 2, 3] ran silently as 0–172°
+        whole = alpha[-1] >= 1 and np.all(alpha == np.round(alpha))
+        if alpha.size < 2 or degrees[0] != 0 or np.any(np.diff(degrees) <= 0) or whole or \
                 degrees[-1] > limits.RANGES["alpha"].high:   # (one angle was pivot.sweep's raw ValueError)
+            said = values_said(alpha[:6]).rstrip("]") + (", …]" if alpha.size > 6 else "]")
+            reads = (f"; {said} reads as degrees ({alpha[0]:g}–{alpha[-1]:g}°, as radians {degrees[0]:.4g}–"
+                     f"{degrees[-1]:.4g}°): give numpy.radians(alpha)" if whole or alpha[-1] > math.pi / 2 else "")
             raise InputError("", "alpha", "the α grid rises from 0 (the released state each pivot starts from) to "
-                                          "at most π/2 rad (90°), as --alpha 0:STOP:STEP")
+                                          f"at most π/2 rad (90°), as --alpha 0:STOP:STEP; alpha is in radians{reads}")
     if isinstance(pivots, Integral) and not isinstance(pivots, bool):
         pivots = option("pivot", "pivots", pivots, "pivots")
         count = pivots
@@ -196,6 +201,12 @@ def pivot_grid(rocket, alpha, pivots, displacements):
     displacements = tuple(option("pivot", "low", d, f"displacements[{i}]") for i, d in enumerate(displacements))
     if not displacements:
         raise InputError("", "displacements", "expected at least one angle in degrees, such as (15, 90)")
+    from .units import bare_radians
+    for i, d in enumerate(displacements):   # (--low's warning, refused here: the API has no stderr to say it on)
+        if bare_radians(d, math.pi / 2):
+            raise InputError("", f"displacements[{i}]", f"{d:g} reads as radians ({d:g} rad = {math.degrees(d):.4g}°; "
+                                                        f"no pivot is released by a fraction of a degree or two), but "
+                                                        f"displacements are in degrees: give {math.degrees(d):.3g}")
     return alpha, pivots, displacements
 
 

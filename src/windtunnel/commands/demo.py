@@ -42,7 +42,7 @@ def command(design, output, pivots, start, speed_text, duration, fps, dpi, free_
             fin_cn90, roll, units, axis, nose, material, density, wall, infill, mass_text, extras, stage, config):
     """Animate DESIGN on its pivot in the airstream (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..errors import InputError
-    from ..pivot import run
+    from ..pivot import experiment as run
     from ..present import animate
 
     speed = parse_speed(speed_text, "--speed", "tunnel_speed")   # as fly's --wind: "20 mph" (bare: m/s)

@@ -184,7 +184,7 @@ def command(design, alpha_text, pivots, low, high, mach, cg_text, cdc, eta, fin_
             wind_limit_text, motor_specs=()):
     """The emulated pivot experiment on DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..errors import InputError
-    from ..pivot import run
+    from ..pivot import experiment as run
 
     if low >= high:   # the low-α reading is the one taken at the smaller displacement
         raise InputError("", "--low", f"{low:g}° must be below --high ({high:g}°)")

@@ -27,7 +27,7 @@ def experiment(a: Analysis):
     from dataclasses import replace
 
     from .. import pivot
-    exp = pivot.run(a.rocket, pivots=PIVOTS, displacements=DISPLACEMENTS, mach=a.mach)
+    exp = pivot.experiment(a.rocket, pivots=PIVOTS, displacements=DISPLACEMENTS, mach=a.mach)
     return replace(exp, cg=a.launch.cg)
 
 

@@ -302,7 +302,7 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], object]:
 
     from .. import pivot
 
-    exp = pivot.run(rocket, mach=0.03, displacements=RELEASES)
+    exp = pivot.experiment(rocket, mach=0.03, displacements=RELEASES)
     if exp.mass <= 0:
         return [], exp
     d = rocket.reference_diameter

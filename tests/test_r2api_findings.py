@@ -1,0 +1,36 @@
+"""Findings of api (second round) on the Python API: one entry point's checks, the units of its angles."""
+import numpy as np
+import pytest
+
+import windtunnel
+
+from conftest import EXAMPLES
+
+ALPHA = EXAMPLES / "alpha.toml"
+
+
+def refusal(call) -> str:
+    with pytest.raises(windtunnel.InputError) as refused:
+        call()
+    return str(refused.value)
+
+
+def test_pivot_run_holds_its_arguments_as_pivot_does_and_names_a_degrees_alpha_grid():
+    """windtunnel.pivot.run (the README's "= windtunnel.pivot.run") skipped pivot()'s checks: alpha=[0, 1, 2, 3]
+    (degrees meant, radians taken) said "restoring: returns to 0° from any angle up to 171.887°", pivots=[0.2] was a
+    raw ValueError. Now run holds them (one place; pivot calls it): one InputError naming the argument, both
+    readings of a grid of degrees, and of a displacement in radians."""
+    rocket = windtunnel.load(ALPHA)
+    for call in (windtunnel.pivot.run, windtunnel.pivot):
+        said = refusal(lambda: call(rocket, alpha=[0, 1, 2, 3]))
+        assert said.startswith("alpha: the α grid rises from 0") and "alpha is in radians" in said
+        assert "[0, 1, 2, 3] reads as degrees (0–3°, as radians 0–171.9°)" in said
+        assert "reads as degrees (0–90°" in refusal(lambda: call(rocket, alpha=list(range(0, 91, 5))))
+        assert "reads as degrees" in refusal(lambda: call(rocket, alpha=[0.0, 0.5, 1.0, 2.5]))   # past π/2
+        said = refusal(lambda: call(rocket, displacements=(0.2618, 1.5708)))
+        assert said.startswith("displacements[0]: 0.2618 reads as radians (0.2618 rad = 15°")
+        assert refusal(lambda: call(rocket, pivots=[0.2])).startswith("pivots: expected two or more positions")
+        assert refusal(lambda: call(rocket, mach=3.5)).startswith("mach: 3.5 is outside 0–3")
+    grid = np.radians(np.arange(0.0, 91.0, 5.0))   # the same grid in radians runs, the same by either call
+    assert windtunnel.pivot.run(rocket, alpha=grid).to_dict() == windtunnel.pivot(rocket, alpha=grid).to_dict()
+    assert windtunnel.pivot.run(rocket, displacements=(15, 90)).low_alpha.cp == pytest.approx(0.215, abs=5e-4)
