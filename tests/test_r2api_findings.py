@@ -34,3 +34,23 @@ def test_pivot_run_holds_its_arguments_as_pivot_does_and_names_a_degrees_alpha_g
     grid = np.radians(np.arange(0.0, 91.0, 5.0))   # the same grid in radians runs, the same by either call
     assert windtunnel.pivot.run(rocket, alpha=grid).to_dict() == windtunnel.pivot(rocket, alpha=grid).to_dict()
     assert windtunnel.pivot.run(rocket, displacements=(15, 90)).low_alpha.cp == pytest.approx(0.215, abs=5e-4)
+
+
+def test_a_fin_angle_in_degrees_where_radians_are_taken_is_refused_with_both_readings():
+    """FinSet(cant=5) (5° meant) was taken as 5 rad = 286° with no word, where a design file holds its cant to ±30°.
+    Now the Rocket check holds a FinSet's cant and roll (radians) to the design file's bounds, naming the field and
+    both readings; the docstrings say each angle's unit."""
+    import dataclasses
+
+    rocket = windtunnel.load(ALPHA)
+    fins = rocket.fins[0]
+    said = refusal(lambda: windtunnel.analyze(dataclasses.replace(rocket, fins=(dataclasses.replace(fins, cant=5),))))
+    assert ".fins[0] ('3 trapezoidal fins').cant: 5 rad = 286.5°, outside -30–30° (a fin cant angle)" in said
+    assert "if 5° is meant, give math.radians(5) = 0.08727 rad" in said
+    said = refusal(lambda: windtunnel.pivot(dataclasses.replace(rocket, fins=(dataclasses.replace(fins, roll=45),))))
+    assert ".roll: 45 rad = 2578°, outside -360–360°" in said
+    small = dataclasses.replace(rocket, fins=(dataclasses.replace(fins, cant=0.05, roll=0.7),))   # radians: taken
+    assert windtunnel.analyze(small).launch_margin.calibers > 0
+    from windtunnel import api
+    assert "**radians**" in windtunnel.FinSet.__doc__ and "(degrees)" in windtunnel.analyze.__doc__
+    assert "``alpha`` in radians" in api.pivot.__doc__ and "the α grid in radians" in windtunnel.pivot.run.__doc__

@@ -51,6 +51,8 @@ def checked(rocket):
         _number(tubes.x0, f"{where}.x0", file, "a position in m from the nose tip")
         for name, above in (("length", True), ("outer_radius", True), ("inner_radius", False), ("body_radius", False)):
             _number(getattr(tubes, name), f"{where}.{name}", file, "a length in m", low=0.0, above=above)
+        _number(tubes.roll, f"{where}.roll", file, "an angle in radians")
+        _radians(tubes.roll, "roll", f"{where}.roll", file)
         _structure(tubes.structure, where, file)
     for i, pod in enumerate(rocket.pods):
         where = f"Rocket.pods[{i}] ({pod.name!r})"
@@ -148,6 +150,8 @@ def _fins(fins, where: str, file: str, body) -> None:
     _number(fins.body_radius, f"{at}.body_radius", file, "a radius in m", low=0.0)
     for name in ("roll", "cant"):
         _number(getattr(fins, name), f"{at}.{name}", file, "an angle in radians")
+    for name in ("roll", "cant"):
+        _radians(getattr(fins, name), name, f"{at}.{name}", file)
     _structure(fins.structure, at, file)
     from .model import body_radius_at
     mid = fins.x_root_le + 0.5 * fins.root_chord
@@ -156,6 +160,17 @@ def _fins(fins, where: str, file: str, body) -> None:
         raise InputError(file, f"{at}.body_radius", f"{fins.body_radius * 1000:.4g} mm, but the body's radius at the "
                          f"fins' mid-root ({mid * 1000:.4g} mm from the nose tip) is {radius * 1000:.4g} mm (a "
                          "diameter for the radius?): the fins' body interference is read from it")
+
+
+def _radians(value: float, name: str, field: str, file: str) -> None:
+    """An angle the model takes in radians held to the bound a design file holds its degrees to (limits.RANGES
+    ``name``): FinSet(cant=5), 5° meant, was taken as 5 rad = 286° in silence."""
+    from .limits import RANGES
+    bound = RANGES[name]
+    if not math.radians(bound.low) <= value <= math.radians(bound.high):
+        raise InputError(file, field, f"{value:g} rad = {math.degrees(value):.4g}°, outside {bound.low:g}–"
+                                      f"{bound.high:g}° ({bound.what}); the model takes radians: if {value:g}° is "
+                                      f"meant, give math.radians({value:g}) = {math.radians(value):.4g} rad")
 
 
 def _structure(st, at: str, file: str) -> None:

@@ -103,7 +103,9 @@ class FinSet:
     """``count`` identical fins, evenly spaced in roll unless ``offsets`` gives each fin's roll (a mesh's).
 
     ``planform`` is the fin outline as (x aft of the root leading edge, y outward from the body surface),
-    the root chord lying on y = 0.
+    the root chord lying on y = 0. SI: lengths in m, ``roll`` and ``cant`` in **radians** (a design file's are
+    degrees); past a design file's bounds (cant ±30° = 0.524 rad, roll ±360°) one is refused as degrees
+    (api_rocket).
     """
     name: str
     count: int
