@@ -54,3 +54,24 @@ def test_a_fin_angle_in_degrees_where_radians_are_taken_is_refused_with_both_rea
     from windtunnel import api
     assert "**radians**" in windtunnel.FinSet.__doc__ and "(degrees)" in windtunnel.analyze.__doc__
     assert "``alpha`` in radians" in api.pivot.__doc__ and "the α grid in radians" in windtunnel.pivot.run.__doc__
+
+
+def test_a_motor_built_in_code_with_its_times_in_ms_is_said_so_not_drag():
+    """A Motor built in code with its thrust-curve times in ms (the C6's 1.86 s as 1860) was flown to "the flight
+    diverges …: the drag is far larger than the rocket's weight (is a part's size wrong?)". Now the Rocket check holds
+    its burn to a thrust-curve file's 0.001–100 s and names the slip."""
+    import dataclasses
+
+    rocket = windtunnel.load(ALPHA)
+    motor = rocket.motor.motor
+
+    def with_times(scale):
+        timed = dataclasses.replace(motor, time=tuple(t * scale for t in motor.time))
+        return dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=timed))
+    burn = motor.time[-1]
+    for call in (windtunnel.assess, windtunnel.fly):
+        said = refusal(lambda: call(with_times(1000.0)))
+        assert f"Rocket.motor.motor.time: a burn of {burn * 1000:g} s is outside 0.001–100 s" in said
+        assert f"times in ms? (a burn of {burn:g} s)" in said and "drag" not in said
+    assert "times in ms" not in refusal(lambda: windtunnel.fly(with_times(1e6)))   # no reading fits: not said
+    assert windtunnel.fly(with_times(1.0)).apogee.altitude > 300   # as loaded

@@ -214,6 +214,15 @@ def _motor(motor, at: str, file: str) -> None:
             _number(value, f"{at}.{name}[{k}]", file, "a number in SI (s, N, kg, m)", low=0.0)
     if any(b < a for a, b in zip(motor.time, motor.time[1:])):
         raise InputError(file, f"{at}.time", "must rise from the ignition (s from 0, in order)")
+    from . import limits
+    burn = motor.time[-1]
+    try:   # as a thrust-curve file's reader (inputs/motors): times in ms flew as "the drag is far larger than …"
+        limits.check("burn_time", burn, file, f"{at}.time")
+    except InputError as exc:
+        ms = limits.RANGES["burn_time"].low <= burn / 1000 <= limits.RANGES["burn_time"].high
+        raise InputError(file, f"{at}.time", f"a burn of {exc.message}"
+                         + (f"; times in ms? (a burn of {burn / 1000:g} s): the curve's times are in s" if ms
+                            else "")) from None
 
 
 def _recovery(device, at: str, file: str) -> None:
