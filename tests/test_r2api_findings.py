@@ -75,3 +75,16 @@ def test_a_motor_built_in_code_with_its_times_in_ms_is_said_so_not_drag():
         assert f"times in ms? (a burn of {burn:g} s)" in said and "drag" not in said
     assert "times in ms" not in refusal(lambda: windtunnel.fly(with_times(1e6)))   # no reading fits: not said
     assert windtunnel.fly(with_times(1.0)).apogee.altitude > 300   # as loaded
+
+
+def test_pivot_positions_that_find_no_reading_are_refused_not_a_nan():
+    """pivot(pivots=[0.15, 0.2]), both ahead of the Alpha's 215 mm low-α CP, gave low_alpha.cp NaN with no word (a
+    reading is where the moment changes sign between two pivots). Now one InputError naming pivots says why; positions
+    around both readings give them."""
+    said = refusal(lambda: windtunnel.pivot(ALPHA, pivots=[0.15, 0.2]))
+    assert said.startswith("pivots: [0.15, 0.2] m are all ahead of the model's CP at the displacements[0] 15° (0.215 m")
+    assert "give positions on both sides of it" in said
+    rocket = windtunnel.load(ALPHA)
+    assert "all behind the model's CP" in refusal(lambda: windtunnel.pivot.run(rocket, pivots=[0.23, 0.25]))
+    exp = windtunnel.pivot(ALPHA, pivots=[0.15, 0.2, 0.25])
+    assert exp.low_alpha.cp == pytest.approx(windtunnel.pivot(ALPHA).low_alpha.cp, abs=1e-3)

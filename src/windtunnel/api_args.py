@@ -210,6 +210,23 @@ def pivot_grid(rocket, alpha, pivots, displacements):
     return alpha, pivots, displacements
 
 
+def pivot_readings(exp, pivots):
+    """``exp`` if each of its readings is found on the ``pivots`` given (positions; a count spans the rocket), else an
+    InputError naming them: a reading is where the moment at its displacement changes sign between two pivots, and
+    pivots=[0.15, 0.2], both ahead of the Alpha's 215 mm CP, gave low_alpha.cp NaN with no word."""
+    import numpy as np
+    if isinstance(pivots, Integral):
+        return exp
+    for i, r in enumerate(exp.readings):
+        if math.isnan(r.cp):
+            where = "ahead of" if r.model_cp > pivots[-1] else "behind" if r.model_cp < pivots[0] else "around"
+            raise InputError("", "pivots", f"{values_said(pivots)} m are all {where} the model's CP at the "
+                             f"displacements[{i}] {np.degrees(r.displacement):g}° ({r.model_cp:.4g} m from the nose "
+                             "tip): its reading is where the moment changes sign between two pivots, and none "
+                             "does; give positions on both sides of it (or a count, spread nose to tail)")
+    return exp
+
+
 def _numbers(values, field: str, what: str):
     """``values`` as a non-empty 1-D array of finite numbers (no strings), else an InputError naming ``field``."""
     import numpy as np

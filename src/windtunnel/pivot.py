@@ -585,22 +585,23 @@ def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0,
         coefficients=None) -> Experiment:
     """The emulated pivot experiment on ``rocket``: ``alpha`` the α grid in radians (default 0–90° by 1°; a grid
     of whole numbers or past π/2 reads as degrees and is refused), ``pivots`` a count spread nose to tail or the
-    positions in m from the nose tip, ``displacements`` in degrees (the memo's ~15° and ~90°; a fraction up to π/2
-    reads as radians and is refused), ``mach`` 0–3. Each argument is held as the pivot command holds its option
-    (``api_args.pivot_grid``), a Rocket built in code as ``windtunnel.load`` holds a file: one ``InputError``
-    naming it. The commands, whose options click has checked, call ``experiment``.
+    positions in m from the nose tip (refused where they find no reading), ``displacements`` in degrees (the memo's
+    ~15° and ~90°; a fraction up to π/2 reads as radians and is refused), ``mach`` 0–3. Each argument is held as
+    the pivot command holds its option (``api_args.pivot_grid``), a Rocket built in code as ``windtunnel.load``
+    holds a file: one ``InputError`` naming it. The commands, whose options click has checked, call ``experiment``.
 
         >>> import windtunnel
         >>> exp = windtunnel.pivot(windtunnel.load("examples/alpha.toml"))   # = windtunnel.pivot.run(…)
         >>> round(exp.low_alpha.cp * 1000)                                   # the low-α CP reading, mm
         215
     """
-    from .api_args import coefficients as held, pivot_grid
+    from .api_args import coefficients as held, pivot_grid, pivot_readings
     from .api_launch import number
     from .api_rocket import checked
     mach = number(mach, "mach", "mach")
     rocket = checked(rocket)
-    return experiment(rocket, *pivot_grid(rocket, alpha, pivots, displacements), mach, held(coefficients))
+    alpha, pivots, displacements = pivot_grid(rocket, alpha, pivots, displacements)
+    return pivot_readings(experiment(rocket, alpha, pivots, displacements, mach, held(coefficients)), pivots)
 
 
 def experiment(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0, 90.0), mach: float = 0.3,
