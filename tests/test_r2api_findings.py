@@ -88,3 +88,23 @@ def test_pivot_positions_that_find_no_reading_are_refused_not_a_nan():
     assert "all behind the model's CP" in refusal(lambda: windtunnel.pivot.run(rocket, pivots=[0.23, 0.25]))
     exp = windtunnel.pivot(ALPHA, pivots=[0.15, 0.2, 0.25])
     assert exp.low_alpha.cp == pytest.approx(windtunnel.pivot(ALPHA).low_alpha.cp, abs=1e-3)
+
+
+def test_fly_of_a_motorless_rocket_built_in_code_says_how_to_give_it_one_in_code():
+    """windtunnel.fly of a Rocket built in code with no motor said "add [motor] in the design file, or --motor": it has
+    no design file, and Python no --motor. Now it says motor=windtunnel.MotorMount(…) and where a Motor comes from, and
+    that way flies; a design file's refusal is as it was."""
+    import dataclasses
+
+    from windtunnel.inputs.motors import find
+    built = dataclasses.replace(windtunnel.load(ALPHA), motor=None, source="")
+    with pytest.raises(ValueError) as refused:
+        windtunnel.fly(built)
+    said = str(refused.value)
+    assert "add motor=windtunnel.MotorMount(motor, x_aft, delay) to the Rocket" in said
+    assert 'windtunnel.inputs.motors.find("C6-5")' in said and "design file" not in said and "--motor" not in said
+    motor, delay = find("C6-5")
+    mounted = dataclasses.replace(built, motor=windtunnel.MotorMount(motor, built.length, delay))
+    assert windtunnel.fly(mounted).apogee.altitude > 300
+    with pytest.raises(ValueError, match=r"add \[motor\] in the design file, or --motor"):
+        windtunnel.fly(dataclasses.replace(built, source=str(ALPHA)))

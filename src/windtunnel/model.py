@@ -983,6 +983,9 @@ class Rocket:
     def where_a_motor_goes(self) -> str:
         """How a motor is added to this input, for the messages that miss one (the report's too, so no option
         only some commands have)."""
+        if not self.source:   # built in code: no file to add one in, no command to give --motor to
+            return ("motor=windtunnel.MotorMount(motor, x_aft, delay) to the Rocket (dataclasses.replace(rocket, "
+                    "motor=…); a bundled Motor and its delay: windtunnel.inputs.motors.find(\"C6-5\"))")
         if self.mesh is not None:
             return "a [motor] table in --with extras.toml"
         if self.source.lower().endswith(".ork"):
@@ -993,6 +996,8 @@ class Rocket:
     def motor_advice(self) -> str:
         """How to add a motor, for the warning and check that miss one: the input's own way, and the option the
         commands that print them (analyze, report) and fly and batch take, for a user trying motors out."""
+        if not self.source:
+            return self.where_a_motor_goes
         return f"{self.where_a_motor_goes}, or --motor C6-5 with analyze, report, fly or batch"
 
     @cached_property

@@ -39,7 +39,8 @@ def no_flight(rocket) -> tuple[str, str] | None:
             return "ignition", rocket.unlit
         if rocket.motors_missing:
             return "motor", f"{named_motors(rocket)}, and a flight needs its thrust curve: give --motor FILE.eng"
-        return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or --motor"
+        return "motor", (f"none, and a flight needs one: add {rocket.where_a_motor_goes}"
+                         + (", or --motor" if rocket.source else ""))   # (built in code: no command to give it to)
     from .mass import unweighed
     if rocket.mass_only:
         return "mass", f"not known, and a flight needs it: {rocket.mass_only[0]}"
