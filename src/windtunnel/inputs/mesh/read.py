@@ -193,6 +193,8 @@ def _binary(data: bytes, count: int) -> np.ndarray:
 
 _NUMBER = rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?)"
 _VERTEX = re.compile(rb"vertex\s+(" + _NUMBER + rb")\s+(" + _NUMBER + rb")\s+(" + _NUMBER + rb")", re.I)
+# STL's words are separated by any whitespace (a tab, two spaces, a line end), as exporters write them
+_FACET = re.compile(rb"facet\s+normal")
 
 
 _LINE_END = re.compile(rb"\r\n|\r|\n")
@@ -202,7 +204,7 @@ _LAST_LINE = 4096   # bytes: the closing line of an ASCII STL, its solid's name 
 def _ascii(data: bytes, file: str) -> np.ndarray:
     """ASCII STL: every ``vertex x y z`` line, three to a facet."""
     lower = data.lower()
-    facets = lower.count(b"facet normal")
+    facets = len(_FACET.findall(lower))
     _check_count(facets, file)
     found = _VERTEX.findall(data)
     if not found and facets == 0:
