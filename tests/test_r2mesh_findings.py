@@ -1,5 +1,5 @@
 """Findings of the second fix round on real CAD exports (r2mesh): an ASCII STL whose words are separated by tabs
-or runs of spaces read as "0 facets"."""
+or runs of spaces read as "0 facets"; a print with every part solid balanced away from the solid."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -48,4 +48,36 @@ def test_an_ascii_stl_reads_with_any_whitespace_between_its_words(tmp_path, gap,
     assert kind == "ASCII STL"
     assert got.shape == want.shape
     assert np.allclose(got, want, atol=1e-5)
+
+
+@pytest.mark.parametrize("wall", [2.0, 20.0])
+def test_a_part_printed_solid_has_the_solid_s_centroid(wall):
+    """A shelled cone (mm: 100 long, 10 in radius at its base, a cavity 90 long and 9 in radius inside), every
+    wall thinner than two --wall's, prints solid: its walls' mass is its volume, and their centroid the shell's own.
+    It was the surface's, scaled to the volume, its base's annulus weighed as w × its area (EP-R1 at --wall 20mm:
+    CG 250.7 mm against the solid's 243.2). The independent number: two cones' centroids, a quarter of each one's
+    height from its base (the facets scale both cones' volumes alike)."""
+    from windtunnel.inputs.mesh import thickness
+
+    tris = meshing.revolve([100.0, 0.0, 0.0, 90.0], [0.0, 10.0, 9.0, 0.0], 48)
+    held = thickness.walls(tris, np.zeros(3), wall, np.zeros(len(tris), int)).held
+    outer, inner = 10.0 ** 2 * 100.0, 9.0 ** 2 * 90.0
+    x = (outer * 100.0 / 4 - inner * 90.0 / 4) / (outer - inner)
+    assert held.size == pytest.approx(meshing.signed_volume(tris), rel=1e-9)
+    assert held.centroid[0] == pytest.approx(x, abs=0.01)
+
+
+def test_ep_r1_printed_solid_balances_where_the_solid_does():
+    """EP-R1 (every part 0.8-0.9 mm thick) with --wall 20mm --infill 0 is solid PLA's mass, 43.1 g; its CG was
+    250.7 mm for the solid's 243.2 (2.79 cal for 3.09), 244.1 at a 1.2 mm wall."""
+    import windtunnel
+
+    path = REAL / "epr1_sestava.stl"
+    if not path.is_file():
+        pytest.skip("realmesh not present")
+    solid = windtunnel.load(path, material="PLA").mesh.item
+    for wall in ("1.2 mm", "20 mm"):
+        printed = windtunnel.load(path, material="PLA", wall=wall, infill=0).mesh.item
+        assert printed.mass == pytest.approx(solid.mass, rel=1e-6)
+        assert printed.x == pytest.approx(solid.x, abs=1e-5)
 

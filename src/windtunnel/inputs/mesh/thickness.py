@@ -70,11 +70,12 @@ def walls(tris: np.ndarray, origin: np.ndarray, wall: float, shell: np.ndarray, 
     q = p[thin]
     moments -= _per_shell(_point_moments(q, a[thin] * (wall - 0.5 * d[thin])), s[thin], count)
     # where a shell's walls come to more than its volume (a thin tube's end faces counted as walls over the
-    # walls already reaching its ends: the thin-shell approximation's corners), it is solid
-    six_v = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2]))
-    volume = np.bincount(shell, weights=six_v, minlength=count) / 6.0
+    # walls already reaching its ends: the thin-shell approximation's corners), it is solid: its own volume
+    # integrals, not the surface's scaled down (those keep the surface's centroid, the end faces' w × area in it)
+    own = _per_shell(_volume_moments(t), shell, count)
+    volume = own[:, 0]
     over = (volume > 0) & (moments[:, 0] > volume)
-    moments[over] *= (volume[over] / moments[over, 0])[:, None]
+    moments[over] = own[over]
     total = moments.sum(axis=0)
     held = mesh_solid.Integrals(float(total[0]), total[1:4], total[4:].reshape(3, 3), np.asarray(origin, float))
     thin_area = np.bincount(s[thin], weights=a[thin], minlength=count)
@@ -91,6 +92,16 @@ def _surface_moments(t: np.ndarray) -> np.ndarray:
     s = t.sum(axis=1)
     second = (np.einsum("nki,nkj->nij", t, t) + np.einsum("ni,nj->nij", s, s)) * (area / 12.0)[:, None, None]
     return np.column_stack([area, s * (area / 3.0)[:, None], second.reshape(-1, 9)])
+
+
+def _volume_moments(t: np.ndarray) -> np.ndarray:
+    """Per triangle (corners about the origin), the signed tetrahedron (origin, a, b, c)'s (V, ∫r dV, ∫r rᵀ dV) as
+    13 columns: V = a·(b×c)/6, ∫r dV = V s/4, ∫r rᵀ dV = V/20 (Σ_k p_k p_kᵀ + s sᵀ) (as ``solid.volume_integrals``,
+    Tonon 2004)."""
+    v = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])) / 6.0
+    s = t.sum(axis=1)
+    second = (np.einsum("nki,nkj->nij", t, t) + np.einsum("ni,nj->nij", s, s)) * (v / 20.0)[:, None, None]
+    return np.column_stack([v, s * (v / 4.0)[:, None], second.reshape(-1, 9)])
 
 
 def _point_moments(q: np.ndarray, m: np.ndarray) -> np.ndarray:
