@@ -1,5 +1,6 @@
 """Findings of the second fix round on real CAD exports (r2mesh): an ASCII STL whose words are separated by tabs
-or runs of spaces read as "0 facets"; a print with every part solid balanced away from the solid."""
+or runs of spaces read as "0 facets"; a print with every part solid balanced away from the solid; a nose short of
+home quoted the air outside its recessed rim as the gap."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -81,3 +82,23 @@ def test_ep_r1_printed_solid_balances_where_the_solid_does():
         assert printed.mass == pytest.approx(solid.mass, rel=1e-6)
         assert printed.x == pytest.approx(solid.x, abs=1e-5)
 
+
+def test_a_nose_short_of_home_quotes_the_gap_there(tmp_path):
+    """EP-R1's nose 0.3 mm short of home (its fit 0.25 mm, its base's rim recessed outside it) read "exploded … 1.43 mm
+    of air", a 1.43 mm pull for a 0.3 mm one: the air outside the recessed rim. The faces inside the outline, 0.25 mm
+    apart seated, are 0.55 mm apart: that gap is said beside it."""
+    import trimesh
+    import windtunnel
+
+    if not (REAL / "epr1_sestava.stl").is_file():
+        pytest.skip("realmesh not present")
+    parts = trimesh.load(REAL / "epr1_sestava.stl").split(only_watertight=False)
+    nose = max(range(len(parts)), key=lambda i: parts[i].bounds[1][2])
+    parts[nose].apply_translation([0.0, 0.0, 0.3])
+    path = tmp_path / "short.stl"
+    trimesh.util.concatenate(list(parts)).export(path)
+    rocket = windtunnel.load(path, material="PLA")
+    assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
+    (reason,) = rocket.incomplete
+    faces = float(reason.split("their faces inside it ")[1].split(" mm apart")[0])
+    assert 0.25 + 0.3 - 0.1 <= faces <= 0.25 + 0.3 + 0.1, reason

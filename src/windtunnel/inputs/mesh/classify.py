@@ -457,7 +457,10 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
             continue
         if not even and _seated_groove(rows, y, z, joint, gap, closest, widest):
             continue
-        found.append((float(np.median(rows[near, 1])), _all_round(rows[out, 0], sector, gap), seated))
+        air = _all_round(rows[out, 0], sector, gap)
+        faces = None if seated else _faces_apart(rows, y, z, inner, joint, touching)
+        faces = faces if faces is not None and touching < faces < air else None
+        found.append((float(np.median(rows[near, 1])), air, seated, faces))
     across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
     if notes is not None:
         notes.extend(f"a joint at x = {x / scale:.4g} {unit} has {air / scale:.3g} {unit} of air outside all round, "
@@ -467,13 +470,34 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
                      for x, air in sorted(relieved))
     if not found:
         return ()
-    x, gap, seated = min(found)       # the foremost joint (the file's order of shells says nothing)
+    x, gap, seated, faces = min(found)       # the foremost joint (the file's order of shells says nothing)
     allowed = (f"a fit's clearance is at most {CLEARANCE / scale:.2g} {unit}" if not seated else
                f"seated, with more air outside than a relief: a relief's is at most {relief / scale:.2g} {unit} "
                f"{across}")
+    # the air outside a recessed rim is the recess's and the pull's: the faces inside, closer, say how far apart the
+    # parts are (EP-R1's nose 0.3 mm short of home: 1.43 mm outside, said as a 1.43 mm pull; its faces 0.57 mm)
+    where = "" if faces is None else f" outside the outline, their faces inside it {faces / scale:.3g} {unit} apart"
     return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
-            f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
-            f"showing; {allowed}); {ASSEMBLED_HINT}",)
+            f"two shells at x = {x / scale:.4g} {unit}, all round it{where}: a part pulled off the next"
+            f"{', or not pushed home' if faces is not None else ', its shoulder showing'}; {allowed}); "
+            f"{ASSEMBLED_HINT}",)
+
+
+def _faces_apart(rows: np.ndarray, y: np.ndarray, z: np.ndarray, inner: np.ndarray, joint: np.ndarray,
+                 touching: float) -> float | None:
+    """The air along the axis within which two shells' faces come, inside the body's outline at their joint (its x
+    ``joint``, where the air outside ends), in 9 of the 12 sectors round the axis: how far a part seated there
+    stands off the next (EP-R1's nose 0.3 mm short of home: 0.57 mm, its fit 0.25, where the air outside its
+    recessed rim is 1.43 mm). None: they face each other there in fewer sectors."""
+    inside = (np.hypot(y, z) < inner) & (rows[:, 1] + rows[:, 0] >= joint.min() - touching) \
+        & (rows[:, 1] + rows[:, 0] <= joint.max() + touching)
+    if not inside.any():
+        return None
+    sector = np.floor((np.arctan2(z[inside], y[inside]) + math.pi) / (math.pi / 6)).astype(int) % 12
+    closest = np.full(12, np.inf)
+    np.minimum.at(closest, sector, rows[inside, 0])
+    least = float(np.sort(closest)[8])     # (the 9th least: met in 9 sectors)
+    return least if np.isfinite(least) else None
 
 
 def _evenly_apart(air: np.ndarray, sector: np.ndarray, widest: np.ndarray) -> bool:
