@@ -73,15 +73,9 @@ def test_a_real_nose_pulled_off_is_no_groove(tmp_path, pulled):
     at a ridge of the nose's base in 9 of 12 sectors, passed as a groove (a ring on a tapering face); at 11 and 13
     a ridge 0.23 mm off in 4 sectors made the joint read touching. A part pulled off stands apart evenly: most of
     the air outside it, in nearly every sector, is the pull's."""
-    import trimesh
+    from test_mesh_cad_findings import dom_nose_pulled
 
-    mesh = trimesh.load(REAL / "dom_rocket_seated.stl")
-    parts = mesh.split(only_watertight=False)
-    nose = max(range(len(parts)), key=lambda i: parts[i].bounds[0][1])
-    parts[nose].apply_translation([0.0, pulled, 0.0])
-    path = tmp_path / "pulled.stl"
-    trimesh.util.concatenate(list(parts)).export(path)
-    rocket = windtunnel.load(path, material="PLA")
+    rocket = dom_nose_pulled(tmp_path, pulled)
     assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
     (reason,) = rocket.incomplete
     assert "a part pulled off the next" in reason

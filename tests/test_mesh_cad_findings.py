@@ -120,12 +120,9 @@ def test_a_shoulder_pushed_into_a_body_drawn_solid_is_weighed_once(tmp_path, bui
 
 # --- a nose pulled off, its shoulder still in the bore ------------------------------------------------------------
 
-@pytest.mark.skipif(not REAL.is_dir(), reason="the real meshes are not here")
-@pytest.mark.parametrize("pulled", [0.0, 5.0, 14.5])
-def test_a_real_nose_pulled_off_with_its_shoulder_in_the_bore_is_exploded(tmp_path, pulled):
-    """dom_rocket_seated (README: 496 mm long, its axis along y, the nose its foremost shell) with the nose pulled
-    5–14.5 mm off was read "whole", 3.54–3.60 cal: the shortest air between the two shells anywhere (0.25 mm
-    inside the bore) hid the joint's. Seated, it stays a rocket."""
+def dom_nose_pulled(tmp_path, pulled: float):
+    """dom_rocket_seated (its axis along y, the nose its foremost shell) with the nose moved ``pulled`` mm forward,
+    loaded as PLA."""
     import trimesh
 
     mesh = trimesh.load(REAL / "dom_rocket_seated.stl")
@@ -134,7 +131,16 @@ def test_a_real_nose_pulled_off_with_its_shoulder_in_the_bore_is_exploded(tmp_pa
     parts[nose].apply_translation([0.0, pulled, 0.0])
     path = tmp_path / "pulled.stl"
     trimesh.util.concatenate(list(parts)).export(path)
-    rocket = windtunnel.load(path, material="PLA")
+    return windtunnel.load(path, material="PLA")
+
+
+@pytest.mark.skipif(not REAL.is_dir(), reason="the real meshes are not here")
+@pytest.mark.parametrize("pulled", [0.0, 5.0, 14.5])
+def test_a_real_nose_pulled_off_with_its_shoulder_in_the_bore_is_exploded(tmp_path, pulled):
+    """dom_rocket_seated (README: 496 mm long, its axis along y, the nose its foremost shell) with the nose pulled
+    5–14.5 mm off was read "whole", 3.54–3.60 cal: the shortest air between the two shells anywhere (0.25 mm
+    inside the bore) hid the joint's. Seated, it stays a rocket."""
+    rocket = dom_nose_pulled(tmp_path, pulled)
     if pulled == 0.0:
         assert rocket.mesh.info["kind"] == "whole" and not rocket.incomplete
         return
