@@ -361,14 +361,17 @@ def test_a_batch_row_leaves_empty_what_analyze_json_nulls(run_cli, tmp_path):
 
 
 def test_a_main_set_above_the_apogee_keeps_its_advice_when_it_opens_too_fast(run_cli, write_design):
-    """A drogue fired by an H123W-6's charge 4 s before apogee (44 m/s) and a main set for 3,000 m: both open at
-    once there. The main's no-go lost "set its altitude below the apogee", and both advised "a drogue" to a
-    rocket that has one."""
+    """A drogue fired by an H123W-6's charge 4 s before apogee (44 m/s) and a main set for 3,000 m. The main's
+    no-go lost "set its altitude below the apogee", and both advised "a drogue" to a rocket that has one. (Corrected:
+    the main was flown opening with the climbing drogue, at its 44 m/s, a no-go; its altimeter fires it only as the
+    rocket turns down, at the apogee it reaches under the drogue, OpenRocket's altitude event: it opens at almost
+    nothing there, and only its height is warned of.)"""
     early = DROGUE.replace('"apogee"', '"ejection"')
     path = write_design(DUAL.format(recovery=early + MAIN.format(altitude="3000 m")).replace("F15", "H123W-6"))
     checks = {c["name"]: c for c in analysis_json(run_cli, path)["checks"]}
     first, main = checks["deployment_speed"], checks["main_opening"]
-    assert first["status"] == main["status"] == "fail" and first["value"] > 30
+    assert first["status"] == "fail" and first["value"] > 30
+    assert main["status"] == "warn" and main["value"] < 5
     assert "set its altitude below the apogee" in main["message"] and "opens there at once" in main["message"]
     for c in (first, main):
         assert "a drogue" not in c["message"] and "larger drogue" not in c["message"], c["message"]

@@ -231,7 +231,7 @@ def test_other_lines_beside_their_limits_never_read_as_the_limit():
         "thrust"]
     rocket = SimpleNamespace(recovery=SimpleNamespace(deploy="altitude", deploy_altitude=150.0), drogue=None)
     said = main_set_above(rocket, SimpleNamespace(altitude=149.6))
-    assert said.startswith("the main is set to open at 150.0 m, above the 149.6 m where the recovery deploys"), said
+    assert said.startswith("the main is set to open at 150.0 m, above the 149.6 m apogee"), said
 
 
 @pytest.mark.parametrize("name, source", [("AeroTech_G138.eng", "user"), ("RATT_H70.eng", "cert"),

@@ -8,7 +8,7 @@ from dataclasses import replace
 
 from ..sided import nearest, pair
 from ..flight.atmosphere import G0
-from ..flight.ejection import main_set_above
+from ..flight.ejection import main_first, opened_together
 from ..flight.opening import FILL_DIAMETERS, opening
 from ..flight.recovery import RIPSTOP, STREAMER_CD_MAX, device_cds, recovery_cds, streamer_cd
 from ..flight.results import DEPLOYMENT_SPEED_NO_GO, DEPLOYMENT_SPEED_WARNING
@@ -89,7 +89,7 @@ def lowest_opening(rocket, flight) -> tuple | None:
     (a drogue already open holding its fall while it fills); None: nothing opens."""
     if rocket.recovery is None or flight.ejection is None or flight.terminal_speed is None:
         return None
-    high = main_set_above(rocket, flight.ejection)
+    together = opened_together(flight)   # (a main set above the apogee, the drogue opening there)
     dual = rocket.recovery.deploy == "altitude"
     both = recovery_cds(rocket)   # the main beside the drogue (or the one device)
     lands_under = device_cds(rocket.drogue) if dual and flight.main_deployment is None else both
@@ -98,13 +98,15 @@ def lowest_opening(rocket, flight) -> tuple | None:
 
     def terminal(cds):   # memo eq. 26 under ``cds``, from the flight's own under what it lands under
         return flight.terminal_speed * math.sqrt(lands_under / cds)
-    first = rocket.drogue if dual and not high else rocket.recovery
+    first = rocket.drogue if dual and not together else rocket.recovery
+    late = main_first(flight)   # the main opened first, the drogue (if any) beside it after
     cases = []   # (the device, where it deploys, its terminal speed, that of what is open while it fills)
     if first is not None:
+        own = both - device_cds(rocket.drogue)
         cases.append((first, flight.ejection, terminal(device_cds(first) if first is rocket.drogue else both),
-                      math.inf))
-    if dual and not high and flight.main_deployment is not None:
-        drogue = terminal(device_cds(rocket.drogue)) if rocket.drogue is not None else math.inf
+                      terminal(own) if late and own > 0 else math.inf))
+    if dual and not together and flight.main_deployment is not None:
+        drogue = terminal(device_cds(rocket.drogue)) if rocket.drogue is not None and not late else math.inf
         cases.append((rocket.recovery, flight.main_deployment, terminal(both), drogue))
     judged = [(opening(device, event.altitude, -event.climb, speed, DESCENT_WARN, before), device, event)
               for device, event, speed, before in cases]

@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from ..flight.ejection import (as_flown, main_alone, main_never_opens, main_set_above, plugged_charge, plugged_fix,
-                               unfired_main, untimed_charge, untimed_sentence)
+from ..flight.ejection import (as_flown, main_alone, main_first, main_never_opens, main_set_above, opened_together,
+                               plugged_charge, plugged_fix, unfired_main, untimed_charge, untimed_sentence)
 from ..flight.recovery import device_cds
 from ..flight.results import DEPLOYMENT_SPEED_WARNING, through_air
 from ..sentences import capitalised
@@ -52,7 +52,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
     v = flight.deployment_speed   # through the air (the canopy's load), in a wind not the speed over the ground
     air = through_air(flight.wind)
     main = flight.main_deployment
-    high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
+    high = main_set_above(rocket, flight.apogee)   # it opens at once as the rocket turns down: the long drift
+    first_main = main_first(flight)   # it fell free to its altitude, a late drogue opening after it
     never = main_never_opens(rocket, flight.ejection, main)   # its deployment delay outlasts the fall
     rate = flight.descent_rate
     low = opening_height(rocket, flight)
@@ -108,7 +109,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
             "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
         by = f" at the {_charged(rocket)[1]}'s own charge" if flight.charge_first else ""
         out.append(_opening(a, "deployment_speed", v,
-                            lambda: f"{_first_opening(rocket, high)}{by} at {_opens(v)} m/s{air}", advice,
+                            lambda: f"{_first_opening(rocket, flight)}{by} at {_opens(v)} m/s{air}", advice,
                             rocket.drogue or rocket.recovery, unlit))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
@@ -116,22 +117,26 @@ def _recovery(a, flight, rocket) -> list[Check]:
         if high:
             advice = "a deployment nearer apogee" if rocket.drogue is None else None
         else:
-            advice = "a drogue" if free_fall else "a larger drogue"
+            advice = "a drogue" if free_fall else "the drogue deployed nearer apogee" if first_main else \
+                "a larger drogue"
+        fell = " after a free fall" if free_fall else \
+            f" after a free fall, the drogue deploying only {flight.ejection.time - main.time:.1f} s later" \
+            if first_main else ""
         check = _opening(a, "main_opening", main.airspeed, f"The main opens at {main.altitude:.0f} m, falling at "
-                         f"{_opens(main.airspeed)} m/s{air}" + (" after a free fall" if free_fall else ""), advice,
-                         rocket.recovery, unlit)
-        if not free_fall and (drogue_high := drogue_cd_above_any(rocket.drogue, main.airspeed)) is not None:
+                         f"{_opens(main.airspeed)} m/s{air}{fell}", advice, rocket.recovery, unlit)
+        slowed = not free_fall and not first_main   # a drogue open above it slowed its fall
+        if slowed and (drogue_high := drogue_cd_above_any(rocket.drogue, main.airspeed)) is not None:
             # judged at the highest cd a drogue of its kind has: one none has must not pass an opening none would
             judged = _opening(a, "main_opening", drogue_high[1], "", advice, rocket.recovery, unlit).status
             check = replace(check, status=judged if judged == "fail" else "warn",
                             message=f"{check.message} {drogue_high[0]}")
-        if not free_fall and (turned := turned_device(rocket.drogue)) is not None:
+        if slowed and (turned := turned_device(rocket.drogue)) is not None:
             # a drogue streamer written wider than long: the main opens at its sinking speed, v ∝ 1/√(C_D·S)
             v = main.airspeed * math.sqrt(device_cds(rocket.drogue) / device_cds(turned))
             judged = _opening(a, "main_opening", v, "", advice, rocket.recovery, unlit).status
             check = with_turned(check, judged, turned_question(rocket.drogue, turned, rocket.length_unit,
                                                                "drogue streamer", f"opens the main at {_opens(v)} m/s"))
-        if check.status != "pass" and not free_fall and not high and \
+        if check.status != "pass" and slowed and not high and \
                 (slip := _drogue_slip(rocket, _sinking_speed(a), _thin_air(a))) is not None:
             # a drogue written in another unit than the file's: no-go, as a main's; units near (2.54×): warned
             check = replace(check, status="warn" if slip[1] < 5.0 and check.status == "warn" else "fail",
@@ -216,13 +221,14 @@ def _descent_without_main(rocket, rate: float) -> Check:
                     f"It lands at {landing_text(rate)} m/s under the drogue alone, as its main never opens.")
 
 
-def _first_opening(rocket, high) -> str:
+def _first_opening(rocket, flight) -> str:
     """What opens at the first event, with its verb, as deployment_speed names it: a dual deploy's drogue, beside
-    the main where that is set above the event (``high``: both open there); a drogue-less one's main so set; else
-    the recovery's devices ("The parachute deploys", "Its parachute and streamer deploy")."""
+    the main where both open there (``ejection.opened_together``: the main set above the apogee); a drogue-less
+    one's main so set; else the recovery's devices ("The parachute deploys", "Its parachute and streamer deploy")."""
+    together = opened_together(flight)
     if rocket.drogue is not None:
-        return "The drogue and the main deploy" if high else "The drogue deploys"
-    if high:
+        return "The drogue and the main deploy" if together else "The drogue deploys"
+    if together:
         return "The main deploys"
     devices = _devices(rocket.recovery)
     return capitalised(devices) + (" deploy" if devices.startswith("its ") else " deploys")

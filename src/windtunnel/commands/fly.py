@@ -861,7 +861,7 @@ def over_ground(row, flight, event) -> None:
 
 def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | None = None) -> str:
     from ..departure import no_burnout_said
-    from ..flight.ejection import best_said, charge_event, first_delay, ideal_said, main_set_above
+    from ..flight.ejection import best_said, charge_event, first_delay, ideal_said, main_first, main_set_above
     from ..flight.memo import still_climbing
     from ..flight.vehicle import rail_short, rail_unguided
     from ..inputs.delays import motor_delays_text
@@ -972,7 +972,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
         row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.airspeed:.1f} m/s",
             f"{h.main_time:.2f} s, {h.main_altitude:.0f} m" if h.main_time is not None else "")
         over_ground(row, f, m_ev)
-        row("", "at once (set above that height)" if main_set_above(rocket, f.ejection) else
+        row("", "at once as it turns down (set above the apogee)" if main_set_above(rocket, f.apogee) else
+            f"after falling free at {f.drogue_rate:.2f} m/s, before the drogue" if main_first(f) else
             f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
             f"after falling free at {f.drogue_rate:.2f} m/s",
             f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")

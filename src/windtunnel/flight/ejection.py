@@ -251,19 +251,35 @@ def main_deployment(rocket: Rocket) -> tuple[float, float, float] | None:
     return rec.deploy_altitude, recovery_cds(rocket), rec.deploy_delay
 
 
-def main_set_above(rocket: Rocket, ejection) -> str | None:
-    """The sentence for a main whose altitude is above where the first device deploys (``ejection``, an
-    Event; a main set for 150 m on a flight that peaks at 80 m, or 2500 m on one to 1900 m): it opens there at
-    once, and the rocket drifts under it from that height (an altimeter fires the main as soon as it is below
-    its altitude after apogee); None when the main waits for its altitude, as set."""
+def main_set_above(rocket: Rocket, apogee) -> str | None:
+    """The sentence for a main whose altitude is at or above the ``apogee`` (the Event where the rocket turns down,
+    under a drogue ejected climbing its own: a main set for 150 m on a flight that peaks at 80 m, or 2500 m on one
+    to 1900 m): it is below its altitude as the rocket turns down, so it opens there at once, as an altimeter fires
+    it (OpenRocket's altitude event waits for a fall through it that never comes), and the rocket drifts under it
+    from that height; None when the main waits for its altitude, as set."""
     rec = rocket.recovery
-    if rec is None or rec.deploy != "altitude" or ejection is None or rec.deploy_altitude <= ejection.altitude:
+    if rec is None or rec.deploy != "altitude" or apogee is None or rec.deploy_altitude < apogee.altitude:
         return None
-    first = "the drogue deploys" if rocket.drogue is not None else "the recovery deploys"
-    set_at, deployed = pair(rec.deploy_altitude, ejection.altitude)   # (149.6 m is no "150 m, above the 150 m")
-    return (f"the main is set to open at {set_at} m, above the {deployed} m where "
-            f"{first}: it opens there at once and drifts down under it from that height; set its altitude "
-            "below the apogee")
+    set_at, top = pair(rec.deploy_altitude, apogee.altitude)   # (149.6 m is no "150 m, above the 150 m")
+    return (f"the main is set to open at {set_at} m, above the {top} m apogee: it opens there at once as the rocket "
+            "turns down, and drifts down under it from that height; set its altitude below the apogee")
+
+
+def main_first(flight) -> bool:
+    """Whether a dual deploy's main opened before its first device (a drogue on a late charge or a long deployment
+    delay, below the main's altitude: the altimeter fires the main falling through it regardless): it fell free
+    to it, and the drogue opens beside it after."""
+    main, first = flight.main_deployment, flight.ejection
+    return main is not None and first is not None and main.time < first.time - OPENED_TOGETHER
+
+
+def opened_together(flight) -> bool:
+    """Whether a dual deploy's main opened with its first device (set above the apogee, a drogue opening there)."""
+    main, first = flight.main_deployment, flight.ejection
+    return main is not None and first is not None and abs(main.time - first.time) <= OPENED_TOGETHER
+
+
+OPENED_TOGETHER = 1e-6   # s: two openings this close are one event (the flights open both on the same state)
 
 
 def main_never_opens(rocket: Rocket, ejection, main) -> str | None:

@@ -24,32 +24,32 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     """
     c = climb(v, launch, dt)
     events, e, landed = climb_events(c, v, mode, delay, after)
+    # the main's event before the first device opens (a late drogue): the first sample from the apogee on at or
+    # below its altitude, falling (OpenRocket's DeployEvent.ALTITUDE, which waits for nothing else)
+    k = _main_sample(c, events, e, main) if mode != "none" and not landed else None
+    end = e if k is None else k
     # The drag the climb found at each sample it stepped from; the last one's is left to the kinematics (NaN),
     # whether or not a longer flight of this vehicle stepped on from it: the same flight either way.
-    drag = np.append(c.drag[:e], np.nan)
-    segments = [(np.array(c.t[:e + 1]), np.array([c.x[:e + 1], c.z[:e + 1], c.vx[:e + 1], c.vz[:e + 1]]), False,
-                 drag)]
+    drag = np.append(c.drag[:end], np.nan)
+    segments = [(np.array(c.t[:end + 1]), np.array([c.x[:end + 1], c.z[:end + 1], c.vx[:end + 1],
+                                                    c.vz[:end + 1]]), False, drag)]
     if landed:
         return {"segments": segments, **events}
+    if k is not None:
+        return _main_first(v, c, k, c.t[e], cds, dt, main, segments, events)
     t, x, h, m, vz = c.t[e], c.x[e], c.z[e], c.m[e], c.vz[e]
     if mode != "none":
         events["ejection"] = (t, np.array([x, h, c.vx[e], vz]))
-    # A main set above the ejection is past its altitude there (as solve._descend): with no delay it opens with the
-    # first device, at its speed; with one, that delay is counted from the top of the rise below (within it)
-    below = mode != "none" and main is not None and h <= main[0]
-    at_once = below and main[2] <= 0
-    if at_once:
-        events["main"] = (t, np.array([x, h, 0.0, vz]))
-    up_cds = main[1] if at_once else cds
-    if mode != "none" and up_cds > 0 and vz > 0.0:   # ejected climbing: it rises on under the device to its apogee
-        rise, (t, x, h, vx_top, vz) = deployed_climb(v, m, (t, x, h, c.vx[e], vz), dt, up_cds)
+    if mode != "none" and cds > 0 and vz > 0.0:   # ejected climbing: it rises on under the device to its apogee
+        rise, (t, x, h, vx_top, vz) = deployed_climb(v, m, (t, x, h, c.vx[e], vz), dt, cds)
         segments.append(rise)
         events["apogee"] = (t, np.array([x, h, vx_top, vz]))
     # Descent: the memo's parachute flight at the terminal speed of eq. 26, t_p = h4 / V_p (eq. 27), with
     # the density following the altitude; without a recovery device, a ballistic fall stepped like the ascent.
-    # A dual deploy's main (``main``: altitude, C_D·S) takes over from the drogue (``cds``) at its altitude.
+    # A dual deploy's main (``main``: altitude, C_D·S) takes over from the drogue (``cds``) at its altitude, or
+    # where the rocket turns down below it (set above the apogee); its delay is counted from there.
     if mode != "none" and main is not None:
-        if h > main[0] and not below:
+        if h > main[0]:
             if cds > 0:
                 segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0]), main[0]))
                 t, vz = float(segments[-1][0][-1]), float(segments[-1][1][3][-1])
@@ -70,7 +70,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
             if h <= 0.0:   # down before the main opens
                 events["landing"] = (t, np.array([x, 0.0, 0.0, vz]))
                 return {"segments": segments, **events}
-        events.setdefault("main", (t, np.array([x, h, 0.0, vz])))
+        events["main"] = (t, np.array([x, h, 0.0, vz]))
         cds = main[1]
     if mode != "none" and cds > 0:
         segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0])))
@@ -79,6 +79,43 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     fall, t, vz = _fall(v, m, x, h, vz, t, dt, 0.0)
     segments.append(fall)
     events["landing"] = (t, np.array([x, 0.0, 0.0, vz]))
+    return {"segments": segments, **events}
+
+
+def _main_sample(c: "Climb", events: dict, e: int, main) -> int | None:
+    """The climb's sample, before its ejection sample ``e``, where a dual deploy's main has its event (falling, from
+    the apogee on, at or below its altitude); None: no main, ejected at or before the apogee, or not below it yet."""
+    if main is None or "apogee" not in events:
+        return None
+    top = c.found["apogee"][0]   # (the highest sample: an ejection at apogee is the one after it, falling)
+    return next((k for k in range(top + 1, e) if c.z[k] <= main[0]), None)
+
+
+def _main_first(v: Vehicle, c: "Climb", k: int, t_eject: float, first: float, dt: float, main, segments,
+                events) -> dict:
+    """The descent from the climb's sample ``k``, the main's event, when the first device (C_D·S ``first``) opens
+    later, at ``t_eject`` (as solve._main_first): each opens at its own time, a free fall stepped (``_fall``) until
+    one is open, then each device's settled sink (eq. 26) held over the time to the next opening, and from the
+    last the settled descent under both (eq. 27)."""
+    t, x, h, m, vz = c.t[k], c.x[k], c.z[k], c.m[k], c.vz[k]
+    cds = 0.0
+    for when, name in sorted([(t + main[2], "main"), (t_eject, "ejection")]):
+        if when > t and cds > 0:   # sinking at its eq. 26 speed there, its change over the wait neglected
+            drop = terminal_speed(m * G0, cds, v.air(h)[0]) * (when - t)
+            segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0]),
+                                            max(h - drop, 0.0)))
+            t, h, vz = float(segments[-1][0][-1]), float(segments[-1][1][1][-1]), float(segments[-1][1][3][-1])
+        elif when > t:
+            fall, t, vz = _fall(v, m, x, h, vz, t, dt, 0.0, when)
+            segments.append(fall)
+            h = float(fall[1][1][-1]) if len(fall[0]) else h
+        if h <= 0.0:   # down before it opens
+            events["landing"] = (t, np.array([x, 0.0, 0.0, vz]))
+            return {"segments": segments, **events}
+        events[name] = (t, np.array([x, h, 0.0, vz]))
+        cds += main[1] - first if name == "main" else first
+    segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0])))
+    events["landing"] = (float(segments[-1][0][-1]), segments[-1][1][:, -1])
     return {"segments": segments, **events}
 
 

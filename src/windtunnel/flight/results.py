@@ -260,7 +260,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         samples = Samples(t, y, speed, accel, mach, axial, alpha, rho, sound)
     else:
         landing_cds = _landing_cds(run, cds, first_cds)
-        under = landing_cds if "main" not in run else np.where(t >= run["main"][0], cds, first_cds)
+        under = landing_cds if "main" not in run else _under(run, t, cds, first_cds)
         # the drag a run's steps found at its samples (the memo's climb), NaN where it is to be worked out
         drag = np.concatenate([s[3] if len(s) > 3 else np.full(len(s[0]), np.nan) for s in run["segments"]])[keep]
 
@@ -293,6 +293,14 @@ def _landing_cds(run: dict, cds, first_cds):
     """What it lands under: the main (beside the drogue) once it opens; a main that never opens (its deployment
     delay outlasts the fall, ejection.main_never_opens) leaves the first device, the drogue or nothing."""
     return cds if "main" in run or first_cds is None else first_cds
+
+
+def _under(run: dict, t, cds, first_cds):
+    """A dual deploy's C_D·S at the times ``t`` of its descent: the first device's (``first_cds``) from the
+    ejection, the main's own (``cds``, both, less it) from its opening, in whichever order they came (a main fired
+    falling through its altitude before a late drogue: solve._main_first)."""
+    t_first = run["ejection"][0] if "ejection" in run else -math.inf
+    return np.where(t >= t_first, first_cds, 0.0) + np.where(t >= run["main"][0], cds - first_cds, 0.0)
 
 
 def on_ground(y, east, north) -> np.ndarray:
@@ -366,7 +374,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
     wind = launch.wind
     ejection, main = event("ejection", wind.at), event("main", lambda z, t: wind.mean(z))
     flown_in = wind if method == "rigid" else None   # (a point mass is flown in still air)
-    high = main_set_above(rocket, ejection) if main is not None else None
+    high = main_set_above(rocket, apogee) if main is not None else None
     if high is not None:
         warnings.append(high)
     if (never := main_never_opens(rocket, ejection, main)) is not None:

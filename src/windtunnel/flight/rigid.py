@@ -438,29 +438,35 @@ class RigidFlight:
             self._ascent = flown
         return flown
 
-    def descent_steps(self, rec, t, s, cds: float, events: dict, main=None):
+    def descent_steps(self, rec, t, s, cds: float, events: dict, main=None, drogue=None):
         """``descent`` as steps (``drive``): the whole descent asked of the caller (``Descent``)."""
-        yield Descent(self, rec, t, s, cds, events, main)
+        yield Descent(self, rec, t, s, cds, events, main, drogue)
 
-    def descent(self, rec, t, s, cds: float, events: dict, main=None):
+    def descent(self, rec, t, s, cds: float, events: dict, main=None, drogue=None):
         """Point mass under the recovery device (or the rocket's own drag) from (t, s) to the ground; ``main``
         (altitude, C_D·S, delay): the main of a dual deploy, opening ``delay`` s (OpenRocket's deployDelay) after
-        it falls through that altitude. (A sweep chunk's descents are flown together: rigid_phases.py.)"""
+        it falls through that altitude, or after the rocket turns down below it (OpenRocket's DeployEvent.ALTITUDE);
+        ``drogue`` (time, C_D·S): a first device still to open, beside a main whose event came first (a late
+        charge: ``run_rigid_steps``). (A sweep chunk's descents are flown together: rigid_phases.py.)"""
         body = self.body
         weight = body.thrust_and_mass(t)[1] * G0
         opens = math.inf   # when the main opens, once it has fallen through its altitude
-        if main is not None and s[2] <= main[0]:   # already below it: its event is now
+        if main is not None and s[2] <= main[0] and s[5] <= 1e-6:   # already below it, falling: its event is now
             opens = t + main[2]
         fn = body.descent_of(cds)
         while True:
+            if drogue is not None and t >= drogue[0] - 1e-9:   # the first device opens beside the main
+                events["ejection"] = (t, np.array(s[:6]))
+                cds, drogue = cds + drogue[1], None
+                fn = body.descent_of(cds)
             if t >= opens - 1e-9:   # (the step before it ends on it)
                 events["main"] = (t, np.array(s[:6]))
-                cds, main, opens = main[1], None, math.inf
+                cds, main, opens = main[1] - (drogue[1] if drogue is not None else 0.0), None, math.inf
                 fn = body.descent_of(cds)
             k1 = fn(t, s)
             self._sample(rec, t, s, k1, along_path=True)
             mean = body.wind_mean(s[2])
-            if cds > 0 and opens == math.inf:
+            if cds > 0 and opens == math.inf and drogue is None:
                 vt = terminal_speed(weight, cds, self.v.air(max(s[2], -500.0))[0])
                 gx, gy, _ = mean
                 if math.sqrt((s[3] - gx) ** 2 + (s[4] - gy) ** 2 + (s[5] + vt) ** 2) < SETTLED * vt and s[2] > 0:
@@ -470,7 +476,7 @@ class RigidFlight:
                         return
                     opens = t + main[2]
                     continue
-            h = min(_descent_step(s, k1, mean), opens - t)
+            h = min(_descent_step(s, k1, mean), opens - t, drogue[0] - t if drogue is not None else math.inf)
             try:
                 s1 = _rk4(fn, t, s, h, k1)
             except (ZeroDivisionError, OverflowError):   # the state ran out of the atmosphere table
@@ -478,9 +484,13 @@ class RigidFlight:
             if not all(map(math.isfinite, s1)) or abs(s1[2]) > 1e6:
                 raise ValueError("the descent under the recovery device diverges with its fixed time step "
                                  "(deployed at high speed: try --eject apogee or a longer --delay)")
-            if s[5] > 0 and s1[5] <= 0 and "apogee" not in events:
+            if s[5] > 0 and s1[5] <= 0 and ("apogee" not in events or main is not None and opens == math.inf):
                 tau, se = _crossing(fn, t, s, k1, h, s[5], s1[5], lambda y: y[5])
-                events["apogee"] = (t + tau, np.array(se[:6]))
+                events.setdefault("apogee", (t + tau, np.array(se[:6])))
+                if main is not None and opens == math.inf and se[2] <= main[0]:   # it turns down below the main's
+                    t, s = t + tau, list(se)   # altitude (ejected climbing): its event is now
+                    opens = t + main[2]
+                    continue
             if main is not None and opens == math.inf and s1[5] < 0 and s[2] > main[0] >= s1[2]:
                 alt = main[0]   # falling through the main's altitude
                 tau, se = _crossing(fn, t, s, k1, h, s[2] - alt, s1[2] - alt, lambda y: y[2] - alt)
@@ -570,11 +580,12 @@ class Descent:
     """A flight's descent (``RigidFlight.descent``'s arguments) asked of the caller of its steps as one phase:
     ``drive`` flies it ``alone()``, a sweep chunk's flights with the others' (rigid_phases.descents_together)."""
 
-    def __init__(self, flight: RigidFlight, rec: Recorder, t, s, cds: float, events: dict, main):
+    def __init__(self, flight: RigidFlight, rec: Recorder, t, s, cds: float, events: dict, main, drogue=None):
         self.flight, self.rec, self.t, self.s, self.cds, self.events, self.main = flight, rec, t, s, cds, events, main
+        self.drogue = drogue
 
     def alone(self) -> None:
-        self.flight.descent(self.rec, self.t, self.s, self.cds, self.events, self.main)
+        self.flight.descent(self.rec, self.t, self.s, self.cds, self.events, self.main, self.drogue)
 
     @property
     def together(self) -> bool:
@@ -610,10 +621,36 @@ def run_rigid_steps(rocket, v, launch, mode: str, delay, cds: float, flight: Rig
         rec = Recorder()
         if why == "landing":
             return {"segments": segments, **events}
+        t_main = _main_time(flight, segments, events["apogee"], main) if main is not None else None
+        if t_main is not None and t_main < t0:   # the main's event before the drogue opens (a late charge)
+            t_main, s_main = _cut(flight, segments, t_main)
+            yield from flight.descent_steps(rec, t_main, list(s_main), 0.0, events, main, (t0, cds))
+            segments += rec.segments
+            return {"segments": segments, **events}
     events["ejection"] = (t0, np.array(s0[:6]))
     yield from flight.descent_steps(rec, t0, list(s0), cds, events, main)
     segments += rec.segments
     return {"segments": segments, **events}
+
+
+def _main_time(flight: RigidFlight, segments: list, apogee, main) -> float | None:
+    """When a dual deploy's main has its event on the free fall from the ``apogee`` (t, state) that ``segments``
+    end with: the apogee itself where it is at or below the main's altitude, else where the fall passes down
+    through it (OpenRocket's DeployEvent.ALTITUDE), found on the samples and refined on the re-stepped state; None:
+    not within them."""
+    t_top, alt = apogee[0], main[0]
+    if apogee[1][2] <= alt:
+        return t_top
+    ts, ys = segments[-1][0], segments[-1][1]
+    below = np.flatnonzero((ts > t_top) & (ys[2] <= alt))
+    if not below.size or below[0] == 0:
+        return None
+    i = below[0]
+    t = float(ts[i - 1] + (ts[i] - ts[i - 1]) * (ys[2, i - 1] - alt) / (ys[2, i - 1] - ys[2, i]))
+    for _ in range(2):   # Newton on the height: dz/dt is the vertical speed
+        state = _state_at(flight, segments, t)[2]
+        t = min(max(t - (state[2] - alt) / state[5], float(ts[i - 1])), float(ts[i]))
+    return t
 
 
 def _state_at(flight: RigidFlight, segments: list, t_cut: float) -> tuple:

@@ -73,12 +73,19 @@ def run_solve(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, 
     else:
         t0, y0 = t_apogee, np.asarray(y_apogee, dtype=float)
         stop = t_eject if t_eject is not None else t0 + MAX_DESCENT
+        watch = main is not None and t_eject is not None   # the main's altimeter, from apogee on
+        if watch and y0[1] <= main[0]:   # a main set above the apogee: its event is the apogee
+            _main_first(solve_ivp, v, ux, uz, t0, y0, cds, t_eject, rtol, segments, events, main)
+            return {"segments": segments, **events}
         sol = solve_ivp(free_rhs(v, ux, uz, False), (t0, stop), y0, method="RK45", rtol=rtol, atol=ATOL,
-                        events=[ground])
+                        events=[ground] + ([_main_event(main)] if watch else []))
         segments.append((sol.t, sol.y, False))
         t0, y0 = float(sol.t[-1]), sol.y[:, -1]
         if sol.t_events[0].size:
             events["landing"] = _first(sol, 0)
+            return {"segments": segments, **events}
+        if watch and sol.t_events[1].size:   # it falls through the main's altitude before the drogue opens
+            _main_first(solve_ivp, v, ux, uz, *_first(sol, 1), cds, t_eject, rtol, segments, events, main)
             return {"segments": segments, **events}
     events["ejection"] = (t0, y0)
     _descend(solve_ivp, v, ux, uz, t0, y0, cds, rtol, segments, events, main)
@@ -88,7 +95,7 @@ def run_solve(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, 
 def _descend(solve_ivp, v: Vehicle, ux, uz, t0, y0, cds, rtol, segments, events, main) -> None:
     """The descent under C_D·S ``cds`` from (t0, y0) to the landing, or to the ``main``'s altitude and on
     under it."""
-    if main is not None and y0[1] <= main[0]:   # already below it: its event is now
+    if main is not None and y0[1] <= main[0] and y0[3] <= 1e-6:   # already below it, falling: its event is now
         return _open_main(solve_ivp, v, ux, uz, t0, y0, cds, rtol, segments, events, main)
     v.recovery_cds = cds
     found = [_falling_through(3, False), _falling_through(1, True)]   # a late apogee (deployed climbing), landing
@@ -98,8 +105,8 @@ def _descend(solve_ivp, v: Vehicle, ux, uz, t0, y0, cds, rtol, segments, events,
             vt = terminal_speed(weight, cds, v.air(y[1])[0])
             return math.hypot(y[2], y[3] + vt) - 1e-3 * vt
         found.append(_event(settled, True, -1.0))
-    if main is not None:     # falling through the main's altitude
-        found.append(_event(lambda t, y: y[1] - main[0] if y[3] < 0 else 1.0, True, -1.0))
+    if main is not None:     # falling through the main's altitude (or below it as a climb under the drogue turns)
+        found.append(_main_event(main))
     try:
         sol = solve_ivp(free_rhs(v, ux, uz, True), (t0, t0 + MAX_DESCENT), y0, method="RK45",
                         rtol=rtol, atol=ATOL, events=found)
@@ -122,6 +129,36 @@ def _descend(solve_ivp, v: Vehicle, ux, uz, t0, y0, cds, rtol, segments, events,
         events["landing"] = _first(sol, 1)
     else:
         raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after ejection")
+
+
+def _main_event(main):
+    """The main's event: falling through its altitude, or below it the moment the rocket turns down (OpenRocket's
+    DeployEvent.ALTITUDE: below the altitude and descending, after apogee), whatever else has opened."""
+    return _event(lambda t, y: y[1] - main[0] if y[3] < 0 else 1.0, True, -1.0)
+
+
+def _main_first(solve_ivp, v: Vehicle, ux, uz, t, y, first, t_eject, rtol, segments, events, main) -> None:
+    """A main whose event (at (t, y)) comes before the first device opens at ``t_eject`` (C_D·S ``first``: a drogue
+    on a late charge or a long deployment delay): its altimeter fires it regardless, ``main[2]`` s on, and the
+    drogue opens beside it at its own time; each drags from its opening (the main's own C_D·S: ``main[1]``, both,
+    less the drogue's), then the descent under both to the landing."""
+    cds = 0.0
+    for when, name in sorted([(t + main[2], "main"), (t_eject, "ejection")]):
+        if when > t:
+            v.recovery_cds = cds
+            try:
+                sol = solve_ivp(free_rhs(v, ux, uz, cds > 0), (t, when), y, method="RK45", rtol=rtol, atol=ATOL,
+                                events=[_falling_through(1, True)])
+            finally:
+                v.recovery_cds = 0.0
+            segments.append((sol.t, sol.y, cds > 0))
+            if sol.t_events[0].size:   # it lands first
+                events["landing"] = _first(sol, 0)
+                return
+            t, y = float(sol.t[-1]), sol.y[:, -1]
+        events[name] = (t, np.asarray(y, dtype=float))
+        cds += main[1] - first if name == "main" else first
+    _descend(solve_ivp, v, ux, uz, t, y, main[1], rtol, segments, events, None)
 
 
 def _open_main(solve_ivp, v: Vehicle, ux, uz, t1, y1, cds, rtol, segments, events, main) -> None:
