@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid   # numpy's own is numpy 2's; the floor is numpy 1.26
 
 import windtunnel
 from windtunnel.aero.alpha import Coefficients, alpha_model, cp_vs_alpha, crossflow_eta
@@ -113,8 +114,8 @@ def test_default_weights_move_the_90_degree_cp_by_what_they_imply(rocket):
     model = alpha_model(rocket)
     w_b, w_f = model.eta * model.coefficients.cdc, model.coefficients.fin_cn90
     x, r = rocket.profile()
-    a_b = float(np.trapezoid(2 * r, x))
-    x_b = float(np.trapezoid(2 * r * x, x)) / a_b
+    a_b = float(trapezoid(2 * r, x))
+    x_b = float(trapezoid(2 * r * x, x)) / a_b
     a_f = lat.area - a_b
     cp90 = float(model.cp(np.array([math.pi / 2]))[0])
     if a_f < 1e-9 * a_b:

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid   # numpy's own is numpy 2's; the floor is numpy 1.26
 
 from windtunnel import load, mass
 from windtunnel.aero.barrowman import barrowman
@@ -146,8 +147,8 @@ def test_the_restoring_moment_in_the_burn_is_about_the_cg_of_that_instant():
     t, speed, alpha = 0.15, 50.0, math.radians(0.2)   # t: the C6's spike, 7 % of its propellant burnt
     times, thrust = np.array(motor.time), np.array(motor.thrust)
     upto = times <= t
-    impulse_t = np.trapezoid(np.append(thrust[upto], np.interp(t, times, thrust)), np.append(times[upto], t))
-    m_motor = motor.total_mass - motor.propellant_mass * impulse_t / np.trapezoid(thrust, times)
+    impulse_t = trapezoid(np.append(thrust[upto], np.interp(t, times, thrust)), np.append(times[upto], t))
+    m_motor = motor.total_mass - motor.propellant_mass * impulse_t / trapezoid(thrust, times)
     x_motor = rocket.motor.x_aft - motor.length / 2
     m = structure.mass + m_motor
     cg = (structure.mass * structure.cg + m_motor * x_motor) / m

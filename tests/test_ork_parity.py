@@ -199,7 +199,7 @@ def test_stored_apogees_of_single_stage_designs(stem):
 def test_a_motor_no_bundled_curve_matches_flies_openrockets_stored_thrust():
     """The pods file's Estes A8 (digest f3a785e1…) is no bundled curve: the closest is named with its quality,
     and the flight uses the thrust and motor mass OpenRocket stored; its impulse is that curve's integral."""
-    import numpy as np
+    from scipy.integrate import trapezoid   # numpy's own is numpy 2's; the floor is numpy 1.26
 
     from windtunnel.inputs.ork import container
     from windtunnel.inputs.ork.motor import stored_thrust
@@ -209,7 +209,7 @@ def test_a_motor_no_bundled_curve_matches_flies_openrockets_stored_thrust():
     assert "Estes A8 (Estes_A8.rse)" in warning and "RMS" in warning and "+8 %" in warning
     root = container.parse(path)
     stored = stored_thrust(root, rocket_config_id(root, 1))
-    assert rocket.motor.motor.total_impulse == pytest.approx(float(np.trapezoid(stored["thrust"], stored["time"])))
+    assert rocket.motor.motor.total_impulse == pytest.approx(float(trapezoid(stored["thrust"], stored["time"])))
     assert 2.0 < rocket.motor.motor.total_impulse < 2.3                       # not the bundled 2.32 N·s
     assert (rocket.motor.motor.total_mass, rocket.motor.motor.burnout_mass) == pytest.approx((0.014, 0.010))
     quest = load(path, config="4")                                            # Quest C12: not bundled at all

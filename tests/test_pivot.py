@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid   # numpy's own is numpy 2's; the floor is numpy 1.26
 
 import windtunnel
 from windtunnel import pivot as pv
@@ -145,8 +146,8 @@ def test_high_alpha_reading_against_the_lateral_area(path):
     assert equal.high_alpha.cp == pytest.approx(lat.centroid, abs=1e-6 * rocket.length)
     exp = experiment(rocket)
     x, r = rocket.profile()
-    a_b = float(np.trapezoid(2 * r, x))
-    x_b = float(np.trapezoid(2 * r * x, x)) / a_b
+    a_b = float(trapezoid(2 * r, x))
+    x_b = float(trapezoid(2 * r * x, x)) / a_b
     a_f = lat.area - a_b
     x_f = (lat.area * lat.centroid - a_b * x_b) / a_f
     w_b, w_f = exp.model.eta * 1.2, 1.2
