@@ -82,13 +82,14 @@ def draw_cp_vs_alpha(ax, exp, legend_at=None) -> None:
     ax.set_title("centre of pressure against angle of attack")
     ax.grid(alpha=0.3)
     if legend_at is None:
-        ax.get_figure(root=False).legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2,
-                                         fontsize=7, frameon=False)
+        # ax.figure: the (sub)figure the plot is on, alike in matplotlib 3.8 and 3.10 (get_figure(root=) is 3.10's)
+        ax.figure.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2, fontsize=7,
+                         frameon=False)
     else:   # in half the page beside the map's legend: a label longer than the usual widest (the CLA's, 31
         # characters) in two lines; "CG without a motor (assumed: as solid PLA) 90.49 mm" ran over the map's legend
         handles, labels = ax.get_legend_handles_labels()
         ax.legend(handles, [_two_lines(t, 32) for t in labels], loc="upper center", bbox_to_anchor=legend_at,
-                  bbox_transform=ax.get_figure(root=True).transFigure, ncol=2, fontsize=6, frameon=False,
+                  bbox_transform=ax.figure.transFigure, ncol=2, fontsize=6, frameon=False,
                   borderaxespad=0.0)
 
 
