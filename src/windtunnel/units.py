@@ -307,10 +307,38 @@ def _quantity(value: str, example: str) -> tuple[float, str | None]:
         raise UnitError(str(exc).replace(repr(value), repr(written))) from None
 
 
+# A length or a mass in two units, as a US kit's plans or a kitchen scale give one: feet and inches ("3 ft 2 in",
+# `3' 2"`, "5 ft 6 1/2 in"), pounds and ounces ("1 lb 4 oz"): a whole number of the larger unit, then under one of it
+# in the smaller, read as the sum in the smaller (38 in, 20 oz). Any other pair ("1 m 20 cm") is refused, not read.
+_TWO_UNITS = re.compile(r"^\s*([-+]?)(\d+(?:\.\d+)?)(?![\d.eE])\s*([^\W\d_]+\.?|['′’\"″”“]{1,2})\s*,?\s*(\d.*?)\s*$")
+COMPOUND = {"ft": ("in", 12, "a foot"), "lb": ("oz", 16, "a pound")}   # the larger: (the smaller, how many, said)
+
+
+def _two_units(value: str, example: str) -> tuple[float, str] | None:
+    """``_quantity`` of a quantity written in two units (``_TWO_UNITS``), None for one written in one."""
+    match = _TWO_UNITS.match(value)
+    if not match:
+        return None
+    sign, big, big_unit, rest = match.groups()
+    small, small_unit = _typed(rest, example)
+    pair = COMPOUND.get(_canonical(big_unit))
+    if pair is None or small_unit is None or _canonical(small_unit) != pair[0] or float(big) != int(float(big)):
+        raise UnitError(f"{value!r} is two quantities: write it as one, in one unit (such as \"{example}\"; "
+                        "feet and inches, \"3 ft 2 in\", and pounds and ounces, \"1 lb 4 oz\", are read)")
+    unit, per, one = pair
+    if not 0 <= small < per:
+        raise UnitError(f"{value!r}: {small:g} {unit} is {one} or more: write \"{int(float(big)) + int(small // per)} "
+                        f"{_canonical(big_unit)} {small % per:g} {unit}\" or \"{float(big) * per + small:g} {unit}\"")
+    total = float(big) * per + small
+    return (-total if sign == "-" else total), unit
+
+
 def _typed(value: str, example: str) -> tuple[float, str | None]:
     """``_quantity`` of ``value`` with its minus as ASCII."""
     if "," in value:   # (a number written with a comma has one; most have none)
         refuse_decimal_comma(value)
+    if (both := _two_units(value, example)) is not None:
+        return both
     if _SLASHED.match(typed := _ascii_fractions(value)):
         return _fraction(typed, value)
     match = _QUANTITY.match(value)
