@@ -41,6 +41,21 @@ class Percent(Finite):
         return super().convert(value, param, ctx)
 
 
+class Infill(Percent):
+    """--infill: a ``Percent``, but a bare 1 is asked, not read as 1 %: it is a slicer's fraction 1.0 for a solid
+    print as surely as a percentage (below 1 a fraction is refused, inputs/mesh/load.checked_options); "1%" is 1 %."""
+
+    def convert(self, value, param, ctx):
+        try:
+            bare = isinstance(value, str) and not units.percent(value)[1] and float(value) == 1
+        except ValueError:
+            bare = False
+        if bare:
+            self.fail(f"{value!r} is 1 %, or a slicer's fraction 1.0 for 100 % (a solid print)?: write \"1%\" or "
+                      "100", param, ctx)
+        return super().convert(value, param, ctx)
+
+
 class _WithUnit(Finite):
     """A ``Finite`` bare in ``unit`` or with its unit of ``kind`` as ``units.parse`` reads one, in ``unit``; an
     unknown unit refused in one line rather than read as ``unit``."""
@@ -243,7 +258,7 @@ def input_options(f):
         click.option("--density", help='Mesh: solid density, kg/m³, or with its unit ("1.24 g/cm3", "0.045 lb/in3").'),
         click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm" (a bare number '
                      'is in mm).'),
-        click.option("--infill", type=Percent(0, 100), help='Mesh, 3D print: infill percentage, e.g. "20%" or 20.'),
+        click.option("--infill", type=Infill(0, 100), help='Mesh, 3D print: infill percentage, e.g. "20%" or 20.'),
         click.option("--mass", "mass_text",
                      help='Mesh: the weighed mass of what the mesh shows, e.g. "85 g" (a bare number is in grams; '
                           '--with parts are added).'),
