@@ -32,7 +32,7 @@ from .elements import keep_the_last, name_unread
 from .fins import FIN_TAGS
 from .overrides import POD_TAGS
 from .read import DENSITY_UNITS, Frame, Reader, kids, name_of
-from .staging import launch_waits, stage_events, stage_events_of, unlit_on_pad
+from .staging import launch_waits, stage_events, stage_events_of, unlit_on_pad, unsaid_separations
 
 # Components placed inside a parent, mapped by fn(mapper, el, frame, stage_index, sibling inner tubes).
 HANDLERS = {
@@ -211,7 +211,8 @@ class Mapper(Reader):
         unlit = self._unlit_on_pad(len(chosen)) if on_pad else ""
         if on_pad and not unlit:   # a launch motor's ignition delay: the pad's wait, said (staging.launch_waits)
             events = stage_events(self.root, self.config, self.file)[:len(chosen)]
-            for said in launch_waits(events, [k for k, _, _ in self.out.motors]):
+            for said in launch_waits(events, [k for k, _, _ in self.out.motors]) + unsaid_separations(
+                    chosen[1:last], self.config):
                 self.say(said)
         motor = ork_motor.choose_motor(self, carried=bool(unlit))
         recovery, drogue, choices = ork_recovery.choose_recovery(self)

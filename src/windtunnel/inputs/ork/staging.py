@@ -33,10 +33,31 @@ def _event(el, wrapper: str, event_tag: str, delay_tag: str, config: str | None,
     return event, limits.check("stage_delay", delay, file, field)
 
 
+# A stage with no <separationevent> (a hand-made file: OpenRocket saves one for every stage) separates as today's
+# OpenRocket reads one (StageSeparationConfiguration's default, info.openrocket.core: EJECTION, the stage's own
+# motor's ejection charge); OpenRocket 1.x's default (Stage) was the upper stage's ignition, UPPER_IGNITION.
+SEPARATION_DEFAULT = "ejection"
+
+
 def stage_events_of(stage_el, config: str | None, file: str = "") -> tuple[str, float]:
     """(event, delay) of one stage's separation (an axial stage's, or side boosters') in configuration ``config``."""
-    return _event(stage_el, "separationconfiguration", "separationevent", "separationdelay", config, "upperignition",
-                  file)
+    return _event(stage_el, "separationconfiguration", "separationevent", "separationdelay", config,
+                  SEPARATION_DEFAULT, file)
+
+
+def unsaid_separations(lower_stages, config: str | None) -> list[str]:
+    """The sentences saying a stage that separates in flight (``lower_stages``: the flown stages below the top)
+    names no separation event, so separates at ``SEPARATION_DEFAULT``, where OpenRocket 1.x separated it later."""
+    out = []
+    for st in lower_stages:
+        own = next((c for c in st.findall("separationconfiguration") if c.get("configid") == config), None)
+        if (st if own is None else own).findtext("separationevent"):
+            continue
+        out.append(f"stage '{(st.findtext('name') or '?').strip()}' names no <separationevent> (OpenRocket saves one "
+                   "for every stage: a file made by hand?): it separates at its motor's ejection charge, the default of "
+                   "today's OpenRocket; OpenRocket 1.x separated it at the upper stage's ignition. Give the event "
+                   "to be sure which is flown")
+    return out
 
 
 # OpenRocket 15.03+ saves IgnitionEvent.EJECTION_CHARGE ("First ejection charge of previous stage") as its name in
