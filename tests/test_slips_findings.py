@@ -58,3 +58,70 @@ def test_infill_written_1_percent_is_read_so_and_lighter_than_a_solid_print(run_
         assert code == 0, err
         masses.append(json.loads(out)["launch"]["mass"])
     assert masses[0] < masses[1]
+
+
+TWO_STAGE = EXAMPLES.parent / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"   # OpenRocket's own
+
+
+def _two_stage(tmp_path, event: str | None, name: str):
+    """OpenRocket's two-stage example as plain XML with one separation event for every configuration (None: no
+    <separationevent> at all, as a hand-made file), the sustainer lit 1 s after the booster's burnout (a timer), so
+    that separating at the booster's ejection charge (its H148R-0's, at burnout) and at the sustainer's ignition
+    differ by that second."""
+    import re
+    import zipfile
+    text = zipfile.ZipFile(TWO_STAGE).read("rocket.ork").decode()
+    text = re.sub(r"<separationconfiguration[^>]*>.*?</separationconfiguration>", "", text, flags=re.S)
+    text = re.sub(r"<separationevent>[^<]*</separationevent>", "" if event is None else
+                  f"<separationevent>{event}</separationevent>", text)
+    text = re.sub(r"(<ignitionevent>burnout</ignitionevent>\s*<ignitiondelay>)0.0<", r"\g<1>1.0<", text)
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_a_stage_with_no_separation_event_separates_at_its_charge_as_openrocket_now_reads_it(tmp_path, run_cli):
+    import json
+    times = {}
+    for event in (None, "ejection", "upperignition"):
+        code, out, err = run_cli("fly", _two_stage(tmp_path, event, f"{event}.ork"), "--json")
+        assert code == 0, err
+        times[event] = json.loads(out)["flight"]["phases"][0]["separation"]["time"]
+    # (the H148R-0 burns out at 1.53 s; the sustainer lights 1 s later)
+    assert times[None] == pytest.approx(times["ejection"]) and times["upperignition"] > times[None] + 0.9
+    from windtunnel import load
+    said = [w for w in load(_two_stage(tmp_path, None, "bare.ork")).warnings if "<separationevent>" in w]
+    assert len(said) == 1 and "stage 'Booster' names no <separationevent>" in said[0]
+    assert not any("<separationevent>" in w for w in load(_two_stage(tmp_path, "ejection", "ej.ork")).warnings)
+
+
+PRINTED = EXAMPLES.parent / "tests" / "data" / "ork" / "3d-printable-nose-cone-and-fins.ork"   # OpenRocket's own
+
+
+def _nose_shoulder(tmp_path, radius: str):
+    """OpenRocket's 3D-printable example as plain XML, its nose's shoulder (11.95 mm in radius, in a tube of
+    12.395 mm with a 0.33 mm wall: a 24.13 mm bore) given ``radius`` in metres."""
+    import re
+    import zipfile
+    archive = zipfile.ZipFile(PRINTED)
+    text = archive.read(archive.namelist()[0]).decode()
+    text, count = re.subn(r"<aftshoulderradius>0.01195</aftshoulderradius>", f"<aftshoulderradius>{radius}"
+                          "</aftshoulderradius>", text)
+    assert count == 1
+    path = tmp_path / f"shoulder-{radius}.ork"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("radius, said", [("0.0126", "25.2 mm across, wider than the part itself"),
+                                          ("0.01235", "24.7 mm across, wider than its bore")])
+def test_a_nose_shoulder_that_cannot_fit_its_tube_is_said_with_the_sizes(tmp_path, radius, said):
+    from windtunnel import load
+    found = [w for w in load(_nose_shoulder(tmp_path, radius)).warnings if "shoulder is" in w]
+    assert len(found) == 1 and said in found[0] and "24.1 mm inside (24.8 mm outside), so it cannot fit" in found[0]
+
+
+def test_a_nose_shoulder_that_fits_its_bore_or_nearly_is_not_said(tmp_path):
+    from windtunnel import load
+    for radius in ("0.01195", "0.0122"):   # (0.0122: 0.13 mm over the bore, a shoulder sanded to fit)
+        assert not any("shoulder is" in w for w in load(_nose_shoulder(tmp_path, radius)).warnings)

@@ -291,6 +291,28 @@ def shoulders(m, spec, seg: BodySegment) -> None:
         if m.flag(el, f"{which}shouldercapped") and inner > 0:
             parts.append(tube(density, inner, 0.0, t, x_joint + direction * (length - t / 2.0)))
         props = mass_mod.combine([mass_mod.Part("", "", *p) for p in parts])
+        _shoulder_fit(m, seg, which, x_joint, direction, radius, props.mass)
         if props.mass > 0:   # of a material of no density: no mass, no CG
             m.out.masses.append(MassItem(f"{seg.name} shoulder", props.mass, props.cg, props.inertia,
                                          origin="computed"))
+
+
+SHOULDER_SLACK = 0.25e-3   # m of radius a shoulder may stand over the bore it goes into (sanded, or the paper's give)
+
+
+def _shoulder_fit(m, seg: BodySegment, which: str, x_joint: float, direction: int, radius: float,
+                  mass: float) -> None:
+    """A shoulder wider than the bore of the hollow part it goes into cannot go in: OpenRocket draws it so, without
+    a word, and counts its mass at the size given. Said, with the sizes (read as given)."""
+    into = next((s for s in m.out.segments if s is not seg and s.length > 0
+                 and abs((s.x0 if direction > 0 else s.x1) - x_joint) < 1e-6), None)
+    if into is None or not into.structure.thickness:   # (nothing there, or a solid part: no bore to judge)
+        return
+    outside = into.r_fore if direction > 0 else into.r_aft
+    bore = max(outside - into.structure.thickness, 0.0)
+    if radius <= bore + SHOULDER_SLACK:
+        return
+    wider = "wider than the part itself" if radius > outside else "wider than its bore"
+    m.say(f"{seg.name}: its {which} shoulder is {2000 * radius:.1f} mm across, {wider}: '{into.name}', which it "
+          f"goes into, is {2000 * bore:.1f} mm inside ({2000 * outside:.1f} mm outside), so it cannot fit "
+          f"(OpenRocket draws it so); read as given, {1000 * mass:.1f} g: check the shoulder's diameter")
