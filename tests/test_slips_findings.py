@@ -125,3 +125,23 @@ def test_a_nose_shoulder_that_fits_its_bore_or_nearly_is_not_said(tmp_path):
     from windtunnel import load
     for radius in ("0.01195", "0.0122"):   # (0.0122: 0.13 mm over the bore, a shoulder sanded to fit)
         assert not any("shoulder is" in w for w in load(_nose_shoulder(tmp_path, radius)).warnings)
+
+
+def test_a_shorter_saved_rod_is_still_said_beside_a_rail_given_but_not_judged(tmp_path, run_cli):
+    """The simple rocket's saved simulations launched from a 0.3 m rod (NO-GO from it); --rail "1 m" judges it from
+    the rail given (GO, no saved_rod warning) and says the rod in a note, as it did not."""
+    import json
+    import re
+    import zipfile
+    text = zipfile.ZipFile(EXAMPLES.parent / "tests" / "data" / "ork" / "a-simple-model-rocket.ork").read(
+        "rocket.ork").decode()
+    path = tmp_path / "rod.ork"
+    path.write_text(re.sub(r"<launchrodlength>[^<]*</launchrodlength>", "<launchrodlength>0.3</launchrodlength>",
+                           text), encoding="utf-8")
+    data = json.loads(run_cli("analyze", path, "--rail", "1 m", "--json")[1])
+    assert "saved_rod" not in {c["name"] for c in data["checks"]}
+    said = "launched from a 0.3 m rod, shorter than the 1 m --rail gives: judged here from the rail given alone"
+    for command in ("analyze", "fly"):
+        code, out, _ = run_cli(command, path, "--rail", "1 m")
+        assert code == 0 and said in out
+    assert "saved simulation" not in run_cli("analyze", path, "--rail", "0.3 m")[1]

@@ -4,7 +4,8 @@ than the rail flown (no --rail given: 1 m), the rocket is judged from that rod t
 from its own rod it leaves at 4.6 m/s and is NO-GO. A rod the designer typed into OpenRocket is the club's
 hardware, as likely the launch day's as the wind its simulation flew in (saved_wind.py): a ``saved_rod`` warning,
 which the ready line puts first (ready_line.WIND_LIMITS), says so with the options that judge it there. A longer
-saved rod only helps, and stays the note it was (commands/common.ork_launch_notes)."""
+saved rod only helps, and stays the note it was (commands/common.ork_launch_notes). A --rail given is the launch
+the user judges: from it alone, the shorter saved rod said in a note (ork_launch_notes), not a warning."""
 from __future__ import annotations
 
 from pathlib import Path

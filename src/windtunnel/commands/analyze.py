@@ -182,7 +182,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
         notes = ork_launch_notes(design, config, rail if rail_text is None else None,
                                  air.site_altitude if site_text is None else None,
                                  None if angle_given else math.degrees(day.angle),
-                                 air.state(0.0).temperature if temperature is None else None)
+                                 air.state(0.0).temperature if temperature is None else None,
+                                 rail if rail_text is not None else None)
         if notes:   # with the OpenRocket comparison's lines (the report's method page), and on its summary page
             result.extras.setdefault("openrocket_lines", []).extend(notes)
             result.extras["launch_notes"] = notes

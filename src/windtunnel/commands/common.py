@@ -325,12 +325,15 @@ TEMPERATURE_APART = 3.0   # K
 
 
 def ork_launch_notes(design, config, rail: float | None, site_altitude: float | None,
-                     angle: float | None = None, temperature: float | None = None) -> list[str]:
+                     angle: float | None = None, temperature: float | None = None,
+                     rail_given: float | None = None) -> list[str]:
     """For an .ork flown from another rail, tilt or site, or in other air, than its saved OpenRocket simulations
     (an .ork's simulation settings are not the design's: the rail is --rail's, else 1 m; the tilt --angle's, else
     vertical; the site --site-altitude's, else sea level; the air the standard day's pressure), the sentences
     saying so and how to match them. ``rail`` / ``site_altitude`` / ``angle`` (degrees from the vertical): None
-    where the user gave it; ``temperature`` the ground temperature flown (K), None where --temperature gave it."""
+    where the user gave it; ``temperature`` the ground temperature flown (K), None where --temperature gave it;
+    ``rail_given``: the rail --rail gave, judged from alone (saved_rod.py judges only a rail not given), where a
+    shorter saved rod is still said: the file's own launch, a no-go's, may be the one flown."""
     if design is None or Path(design).suffix.lower() != ".ork":
         return []
     from ..flight.atmosphere import standard
@@ -349,6 +352,11 @@ def ork_launch_notes(design, config, rail: float | None, site_altitude: float | 
     if rod is not None and abs(rod - rail) > 0.05 * rail:   # a 40 in rod for the 1 m default is the same launch
         out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} launched from a {rod:.3g} m rod; here the "
                    f"rail is {rail:.3g} m (--rail \"{rod:.4g} m\" for OpenRocket's)")
+    elif rail_given is not None and (short := min(stored["rods"], key=lambda r: r[1], default=None)) \
+            and short[1] < (1 - 0.05) * rail_given:
+        named = "" if len(stored["rods"]) == 1 else f" '{printable(short[0], 60)}'"
+        out.append(f"OpenRocket's saved simulation{named} of {THIS_CONFIGURATION} launched from a {short[1]:.3g} m rod, shorter than the {rail_given:.3g} m --rail gives: judged "
+                   f"here from the rail given alone (--rail \"{short[1]:.4g} m\" judges it from that rod)")
     elif rail is not None and (off := _apart(stored["rods"], lambda v: abs(v - rail) > 0.05 * rail)):
         out.append(f"OpenRocket's saved simulations of {THIS_CONFIGURATION} launched from rods of "
                    f"{_each(stored['rods'], lambda v: f'{v:.3g} m')}; here the rail is {rail:.3g} m "

@@ -543,7 +543,8 @@ def _launch_said(path, rail_text, site_text, config, launch, angle=None, tempera
     return ork_launch_notes(path, config, launch.rail_length if rail_text is None else None,
                             launch.atmosphere.site_altitude if site_text is None else None,
                             None if angle is not None else math.degrees(launch.angle),
-                            launch.atmosphere.state(0.0).temperature if temperature is None else None)
+                            launch.atmosphere.state(0.0).temperature if temperature is None else None,
+                            launch.rail_length if rail_text is not None else None)
 
 
 def motor_curve_said(rocket) -> list[str]:
