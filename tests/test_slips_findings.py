@@ -145,3 +145,30 @@ def test_a_shorter_saved_rod_is_still_said_beside_a_rail_given_but_not_judged(tm
         code, out, _ = run_cli(command, path, "--rail", "1 m")
         assert code == 0 and said in out
     assert "saved simulation" not in run_cli("analyze", path, "--rail", "0.3 m")[1]
+
+
+def _lug_checks(run_cli, path) -> tuple[str, list[dict]]:
+    import json
+    data = json.loads(run_cli("analyze", path, "--json")[1])
+    return data["ready"], [c for c in data["checks"] if "'launch lug'" in c["message"]]
+
+
+def test_a_lug_wider_than_its_body_fails_naming_the_unit_that_fits(write_design, run_cli):
+    from test_parse_findings import BERTHA
+    inch = BERTHA.replace('units = { length = "inches" }', 'units = { length = "inches", mass = "oz" }') + (
+        '\n[[lug]]\nlength = 2\ndiameter = 5.9\ninner_diameter = 4.9\nposition = 15\nmaterial = "cardboard"\n')
+    ready, found = _lug_checks(run_cli, write_design(inch, "bertha.toml"))
+    assert ready == "no-go" and [c["status"] for c in found] == ["fail"]
+    assert "5.9 in across, wider than the 1.637 in body it stands on" in found[0]["message"]
+    assert found[0]["message"].endswith("did you mean 5.9 mm?")
+    ready, found = _lug_checks(run_cli, write_design(ALPHA.replace("diameter = 5\ninner_diameter = 4",
+                                                                   "diameter = 59\ninner_diameter = 40"), "wide.toml"))
+    assert ready == "no-go" and "59 mm across, wider than the 24 mm body" in found[0]["message"]
+
+
+def test_a_lug_bore_no_rod_passes_is_asked_and_a_real_lug_is_not(write_design, run_cli):
+    ready, found = _lug_checks(run_cli, write_design(ALPHA.replace("diameter = 5\ninner_diameter = 4",
+                                                                   "diameter = 0.25\ninner_diameter = 0.2"), "b.toml"))
+    assert [c["status"] for c in found] == ["warn"] and "0.2 mm bore, which no launch rod passes" in found[0]["message"]
+    assert found[0]["message"].endswith("did you mean 0.2 in?")
+    assert _lug_checks(run_cli, write_design(ALPHA, "alpha.toml"))[1] == []

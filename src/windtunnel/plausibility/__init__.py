@@ -23,7 +23,7 @@ from typing import NamedTuple
 
 from .. import kept
 from ..model import Rocket
-from .body import _body, _guides, _pods, _steps, _swapped_ends
+from .body import _body, _guides, _lug_sizes, _pods, _steps, _swapped_ends
 from .finding import Finding, units_table_of, written_unit
 from .fins import _canards, _close_fins, _fins, _long_tube_fins, _tube_fins
 from .mass_units import heavy_part
@@ -50,7 +50,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
             *_close_fins(rocket), *_canards(rocket), *_tube_fins(rocket), *_long_tube_fins(rocket), *after,
             *_swapped_ends(rocket),
             *_steps(rocket), *_walls(rocket),
-            *solid_shells(rocket), *_guides(rocket),
+            *solid_shells(rocket), *_guides(rocket), *_lug_sizes(rocket),
             *_pods(rocket), *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
             *_part_cg_origins(rocket), *_whole_rocket_masses(rocket),   # (before the sharper findings of an item)
             *_heavy_bare_masses(rocket),

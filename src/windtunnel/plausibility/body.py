@@ -7,7 +7,7 @@ from dataclasses import replace
 
 from .. import units
 from ..limits import fitting_unit, reading_near
-from ..model import BodySegment, Rocket
+from ..model import BodySegment, Rocket, body_radius_at
 from .finding import Finding, _launch_margin, _text, written_unit
 
 
@@ -43,6 +43,37 @@ def _guides(rocket: Rocket) -> list[Finding]:
                 out.append(Finding("body", "info", g.name, "", f"'{g.name}' reaches {_text(rocket, beyond)} {where} "
                                    f"({_text(rocket, min(on, g.length))} of its {_text(rocket, g.length)} on the "
                                    "body): read as it is, a guide on the rail"))
+    return out
+
+
+# A lug's bore takes a launch rod: 1/8–1/2 in rods (3.2–12.7 mm), and 1/16 in micro rods; a bore under 1.5 mm takes
+# none. The readings a slip of its unit may be (a lug written 0.2 in a mm file for a 0.2 in bore).
+LUG_BORE = (1.5e-3, 14e-3)
+
+
+def _lug_sizes(rocket: Rocket) -> list[Finding]:
+    """A launch lug wider than the body it stands on (its drag and mass a part's none builds: a fail, as a nose
+    too long is) or with a bore no launch rod passes (a warning), each with the reading in another unit that fits
+    where the rocket's numbers are a file of the user's (5.9 in an inch file, meant mm: a 150 mm lug on a 25 mm tube,
+    read GO in silence)."""
+    out, u, typed = [], rocket.length_unit, written_unit(rocket) is not None
+    for g in (g for g in rocket.lugs if g.kind == "lug"):
+        wide = 2.0 * body_radius_at(rocket.body, min(max(g.x + g.length / 2, 0.0), rocket.length))
+        if wide > 0 and g.outer_diameter > wide:
+            fits = fitting_unit(units.to(g.outer_diameter, u), 0.0, 0.5 * wide, exclude=u,
+                                readings=("mm", "in")) if typed else None
+            hint = f"; did you mean {units.to(g.outer_diameter, u):.4g} {fits}?" if fits else ""
+            out.append(Finding("body", "fail", _text(rocket, g.outer_diameter), f"≤ {_text(rocket, wide)}",
+                               f"'{g.name}' is {_text(rocket, g.outer_diameter)} across, wider than the "
+                               f"{_text(rocket, wide)} body it stands on: no launch lug is built so; check its "
+                               f"diameter{hint}", units.to(g.outer_diameter, u), units.to(wide, u), u, "at_most"))
+        elif 0 < g.inner_diameter < LUG_BORE[0]:
+            fits = fitting_unit(units.to(g.inner_diameter, u), *LUG_BORE, exclude=u,
+                                readings=("mm", "in")) if typed else None
+            hint = f"; did you mean {units.to(g.inner_diameter, u):.4g} {fits}?" if fits else ""
+            out.append(Finding("body", "warn", _text(rocket, g.inner_diameter), f"≥ {LUG_BORE[0] * 1000:g} mm",
+                               f"'{g.name}' has a {_text(rocket, g.inner_diameter)} bore, which no launch rod passes "
+                               f"(the thinnest, 1/16 in, is 1.6 mm): check its inner_diameter{hint}"))
     return out
 
 
