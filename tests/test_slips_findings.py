@@ -172,3 +172,20 @@ def test_a_lug_bore_no_rod_passes_is_asked_and_a_real_lug_is_not(write_design, r
     assert [c["status"] for c in found] == ["warn"] and "0.2 mm bore, which no launch rod passes" in found[0]["message"]
     assert found[0]["message"].endswith("did you mean 0.2 in?")
     assert _lug_checks(run_cli, write_design(ALPHA, "alpha.toml"))[1] == []
+
+
+def test_a_motor_mount_length_in_another_unit_is_named(write_design, run_cli):
+    import json
+    path = write_design(ALPHA.replace("mount_diameter = 18", "mount_diameter = 18\nmount_length = 2.75"), "m.toml")
+    fit = {c["name"]: c for c in json.loads(run_cli("analyze", path, "--json")[1])["checks"]}["motor_fit"]
+    # (the C6 is 70 mm long; its BT-20 mount 2.75 in, 69.85 mm)
+    assert fit["status"] == "warn" and fit["message"].endswith("did you mean mount_length = 2.75 in?")
+    held = write_design(ALPHA.replace("mount_diameter = 18", "mount_diameter = 18\nmount_length = 30"), "h.toml")
+    fit = {c["name"]: c for c in json.loads(run_cli("analyze", held, "--json")[1])["checks"]}["motor_fit"]
+    assert "did you mean" not in fit["message"]   # (30 in is longer than the rocket, 30 cm too)
+
+
+@pytest.mark.parametrize("kind", ["mass", "length"])
+def test_a_percent_sign_for_a_quantity_is_said_to_be_none(kind):
+    with pytest.raises(units.UnitError, match=f"a percentage is no {kind}: give the {kind} itself"):
+        units.parse("5 %", kind, "g" if kind == "mass" else "mm")

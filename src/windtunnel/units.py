@@ -233,6 +233,8 @@ def parse(value, kind: str, default_unit: str) -> float:
 def _unit_hint(unit: str, kind: str) -> str:
     """What an unknown unit of ``kind`` most likely is: a unit of another quantity ("5 ft" for a wind: a length),
     or a slip of a letter from one of this kind's ("10 knts": knots); "" for neither."""
+    if unit.strip() == "%":   # ("5 %" for a mass: a share of something, not the quantity)
+        return f"; a percentage is no {kind}: give the {kind} itself (such as \"{EXAMPLES[kind]}\")"
     other = next((k for k, t in KINDS.items() if unit in t and k != kind), None)
     if other:   # (km for a length is a height's, and no slip of a letter: no hint)
         return "" if {other, kind} == {"length", "height"} else f"; {unit} is a unit of {other}, not of {kind}"

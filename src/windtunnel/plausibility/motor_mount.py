@@ -285,7 +285,20 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
     return Finding("motor_fit", "fail" if blocked else "warn", _text(rocket, mount.motor.length),
                    f"≤ {_text(rocket, room)}", f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
                    f"{_text(rocket, fore - front)} forward of the fore end of its motor mount tube "
-                   f"({_text(rocket, fore)} from the nose tip): {fit}{into}", mount.motor.length, room, "m", "at_most")
+                   f"({_text(rocket, fore)} from the nose tip): {fit}{into}{_mount_length_slip(rocket, mount, room)}",
+                   mount.motor.length, room, "m", "at_most")
+
+
+def _mount_length_slip(rocket: Rocket, mount, room: float) -> str:
+    """"; did you mean mount_length = 2.75 in?" where a design's mount, too short for its motor, holds it read in
+    another unit and fits in the rocket ahead of the motor's aft end (2.75 in a mm file: a 2.75 mm mount for a
+    70 mm C6); "" otherwise."""
+    u = written_unit(rocket)
+    if u is None or rocket.mesh is not None:
+        return ""
+    fits = fitting_unit(units.to(room, u), mount.motor.length - MOUNT_LENGTH_FIT, mount.x_aft, exclude=u,
+                        readings=("mm", "cm", "in"))
+    return f"; did you mean mount_length = {units.to(room, u):.4g} {fits}?" if fits else ""
 
 
 def _fit_by_reading(rocket: Rocket, motor, bore: float) -> str | None:
