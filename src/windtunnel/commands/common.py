@@ -41,6 +41,21 @@ class Percent(Finite):
         return super().convert(value, param, ctx)
 
 
+class Infill(Percent):
+    """--infill: a ``Percent``, but a bare 1 is asked, not read as 1 %: it is a slicer's fraction 1.0 for a solid
+    print as surely as a percentage (below 1 a fraction is refused, inputs/mesh/load.checked_options); "1%" is 1 %."""
+
+    def convert(self, value, param, ctx):
+        try:
+            bare = isinstance(value, str) and not units.percent(value)[1] and float(value) == 1
+        except ValueError:
+            bare = False
+        if bare:
+            self.fail(f"{value!r} is 1 %, or a slicer's fraction 1.0 for 100 % (a solid print)?: write \"1%\" or "
+                      "100", param, ctx)
+        return super().convert(value, param, ctx)
+
+
 class _WithUnit(Finite):
     """A ``Finite`` bare in ``unit`` or with its unit of ``kind`` as ``units.parse`` reads one, in ``unit``; an
     unknown unit refused in one line rather than read as ``unit``."""
@@ -243,7 +258,7 @@ def input_options(f):
         click.option("--density", help='Mesh: solid density, kg/m³, or with its unit ("1.24 g/cm3", "0.045 lb/in3").'),
         click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm" (a bare number '
                      'is in mm).'),
-        click.option("--infill", type=Percent(0, 100), help='Mesh, 3D print: infill percentage, e.g. "20%" or 20.'),
+        click.option("--infill", type=Infill(0, 100), help='Mesh, 3D print: infill percentage, e.g. "20%" or 20.'),
         click.option("--mass", "mass_text",
                      help='Mesh: the weighed mass of what the mesh shows, e.g. "85 g" (a bare number is in grams; '
                           '--with parts are added).'),
@@ -310,12 +325,15 @@ TEMPERATURE_APART = 3.0   # K
 
 
 def ork_launch_notes(design, config, rail: float | None, site_altitude: float | None,
-                     angle: float | None = None, temperature: float | None = None) -> list[str]:
+                     angle: float | None = None, temperature: float | None = None,
+                     rail_given: float | None = None) -> list[str]:
     """For an .ork flown from another rail, tilt or site, or in other air, than its saved OpenRocket simulations
     (an .ork's simulation settings are not the design's: the rail is --rail's, else 1 m; the tilt --angle's, else
     vertical; the site --site-altitude's, else sea level; the air the standard day's pressure), the sentences
     saying so and how to match them. ``rail`` / ``site_altitude`` / ``angle`` (degrees from the vertical): None
-    where the user gave it; ``temperature`` the ground temperature flown (K), None where --temperature gave it."""
+    where the user gave it; ``temperature`` the ground temperature flown (K), None where --temperature gave it;
+    ``rail_given``: the rail --rail gave, judged from alone (saved_rod.py judges only a rail not given), where a
+    shorter saved rod is still said: the file's own launch, a no-go's, may be the one flown."""
     if design is None or Path(design).suffix.lower() != ".ork":
         return []
     from ..flight.atmosphere import standard
@@ -334,6 +352,11 @@ def ork_launch_notes(design, config, rail: float | None, site_altitude: float | 
     if rod is not None and abs(rod - rail) > 0.05 * rail:   # a 40 in rod for the 1 m default is the same launch
         out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} launched from a {rod:.3g} m rod; here the "
                    f"rail is {rail:.3g} m (--rail \"{rod:.4g} m\" for OpenRocket's)")
+    elif rail_given is not None and (short := min(stored["rods"], key=lambda r: r[1], default=None)) \
+            and short[1] < (1 - 0.05) * rail_given:
+        named = "" if len(stored["rods"]) == 1 else f" '{printable(short[0], 60)}'"
+        out.append(f"OpenRocket's saved simulation{named} of {THIS_CONFIGURATION} launched from a {short[1]:.3g} m rod, shorter than the {rail_given:.3g} m --rail gives: judged "
+                   f"here from the rail given alone (--rail \"{short[1]:.4g} m\" judges it from that rod)")
     elif rail is not None and (off := _apart(stored["rods"], lambda v: abs(v - rail) > 0.05 * rail)):
         out.append(f"OpenRocket's saved simulations of {THIS_CONFIGURATION} launched from rods of "
                    f"{_each(stored['rods'], lambda v: f'{v:.3g} m')}; here the rail is {rail:.3g} m "
