@@ -124,6 +124,30 @@ def test_the_chunk_rows_are_the_variants_rows_alone():
             assert same(a[key], b[key]), key
 
 
+def test_wide_fins_read_tip_to_tip_are_planned_with_the_chunk():
+    """Fins spanning 2.5–3.3 diameters of the Alpha's 24 mm body: the plausibility review reads each span as the fins'
+    width tip to tip too (a narrower outline, its launch margin read so); the chunk works those outlines' planforms
+    out with its own, each ``planform``'s to the bit, and each variant's finding is its own read alone."""
+    from windtunnel.plausibility import review
+    from windtunnel.plausibility.fins import tip_to_tip_readings
+    path = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(path.read_text())
+    datas = [vary.apply(data, [vary.parse_path("fins[0].span")], [f"{61 + 2 * i} mm"]) for i in range(N)]
+    chunk = [design.from_dict(d, str(path), path.parent) for d in datas]
+    readings = [r for rocket in chunk for r in tip_to_tip_readings(rocket)]
+    assert len(readings) == N and all(r.fins[0].span < rocket.fins[0].span for r, rocket in zip(readings, chunk))
+    forget()
+    drag_chunk.fill(chunk + readings)
+    for r in readings:
+        outline = r.fins[0].planform
+        assert geometry.PLANFORMS_AHEAD.get(outline) == geometry.planform(np.asarray(outline, dtype=float))
+    said = [[f.message for f in review(r) if f.name == "fins"] for r in chunk]
+    forget()
+    alone = [[f.message for f in review(design.from_dict(d, str(path), path.parent)) if f.name == "fins"]
+             for d in datas]
+    assert said == alone and all("read so, the launch margin is" in " ".join(m) for m in said)
+
+
 def test_planform_rows_are_planform_s():
     """Random convex and non-convex outlines of 4 to 9 points, each row's planform and LE sweep as alone."""
     rng = np.random.default_rng(7)

@@ -8,7 +8,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from .. import geometry, units
+from .. import geometry, kept, units
 from ..mass import launch_and_burnout
 from ..model import BodySegment, Rocket, TubeFinSet, body_radius_at, touching_radius
 from ..stability import Thresholds
@@ -221,7 +221,7 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            f"{label} span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
                            f"on: no model rocket's fins reach so far; check the span{_span_unit(rocket, f)}",
                            reach, FIN_SPAN, "", "at_most"))
-    elif reach >= FIN_TIPWIDE and written_unit(rocket) is not None and rocket.mesh is None:
+    elif _may_span_tip_to_tip(rocket, reach):
         out.append(_wide_fins(rocket, f, label, reach))
     tip_chord = _tip_chord(f.points, f.span)
     if f.root_chord > 0 and tip_chord > FIN_TIP * f.root_chord + (0.0 if rocket.mesh is None else MESH_SLACK):
@@ -297,10 +297,8 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
     d = 2.0 * f.body_radius
     meant = (f.span - d) / 2.0
     said, lowers, read_so = "", None, None
-    if f in rocket.fins and meant > 0:
-        k = meant / f.span
-        narrow = replace(f, planform=tuple((x, y * k) for x, y in f.planform))
-        other = replace(rocket, fins=tuple(narrow if g is f else g for g in rocket.fins))
+    other = read_tip_to_tip(rocket, f)
+    if other is not None:
         margins = [m for m in map(_launch_margin, (rocket, other)) if m is not None]
         if len(margins) == 2:
             said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
@@ -317,6 +315,37 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
                    + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach,
                    FIN_WIDE if wide else FIN_TIPWIDE, "",
                    "at_most", lowers=lowers if wide else None, undecided=wide)   # (its builder knows which)
+
+
+def _may_span_tip_to_tip(rocket: Rocket, reach: float) -> bool:
+    """Whether a design's fin set spanning ``reach`` body diameters is said to be perhaps spanned tip to tip
+    (``_wide_fins``; past FIN_SPAN it fails as no rocket's span)."""
+    return FIN_TIPWIDE <= reach <= FIN_SPAN and written_unit(rocket) is not None and rocket.mesh is None
+
+
+def read_tip_to_tip(rocket: Rocket, f) -> Rocket | None:
+    """``rocket`` with its fin set ``f``'s span read as the fins' width tip to tip (each fin (W − d)/2: the outline's
+    spanwise coordinates scaled, a trapezoid's exactly), kept with it; None where ``f`` is not its own or that
+    reading spans nothing."""
+    meant = (f.span - 2.0 * f.body_radius) / 2.0
+    if f not in rocket.fins or not meant > 0:
+        return None
+
+    def make():
+        k = meant / f.span
+        narrow = replace(f, planform=tuple((x, y * k) for x, y in f.planform))
+        return replace(rocket, fins=tuple(narrow if g is f else g for g in rocket.fins))
+    return kept.on(rocket, ("fins read tip to tip", id(f)), make)
+
+
+def tip_to_tip_readings(rocket: Rocket | None) -> list[Rocket]:
+    """The rockets ``_wide_fins`` reads of ``rocket``'s (``read_tip_to_tip``; none of a failed variant's, None): a
+    sweep chunk works their fins' planforms out with its variants' (flight/drag_chunk.fill)."""
+    if rocket is None:
+        return []
+    found = [read_tip_to_tip(rocket, f) for f in rocket.fins if f.body_radius > 0
+             and _may_span_tip_to_tip(rocket, f.span / (2.0 * f.body_radius))]
+    return [r for r in found if r is not None]
 
 
 def _tube_fins(rocket: Rocket) -> list[Finding]:

@@ -63,13 +63,18 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     from ..flight.rail import launch_in
     from ..flight.rigid_lockstep import fly_together
     from ..model import keep_planform_numbers
+    from ..plausibility.fins import tip_to_tip_readings
 
     read = _ChunkReader(file, options)
     built = [_build(data, file, options, with_vehicle=False, read=read, refuse=False) for data in datas]
     # the rockets, and a staged design's upper configurations and spent stages, which its assessment asks too
     rockets = [b.rocket for b in built] + [r for b in built if isinstance(b.stack, tuple) for r in _others(b.stack)]
     keep_planform_numbers([f for r in rockets if r is not None for f in r.fins])   # their extents
-    drag_chunk.fill(rockets)      # the fins' planforms and LE sweeps the drag build-up asks
+    # the fins' planforms and LE sweeps the drag build-up asks, and those of the readings of wide fins as spanned
+    # tip to tip that the plausibility review asks
+    readings = [r for rocket in rockets for r in tip_to_tip_readings(rocket)]
+    keep_planform_numbers([f for r in readings for f in r.fins])
+    drag_chunk.fill(rockets + readings)
     for b in built:   # (what refuse_implausible asks of the fins, their extents and planforms, worked out above)
         _add_vehicle(_refused(b, file))
     lateral_chunk.fill(rockets)   # every variant's lateral area, worked out together
@@ -88,7 +93,8 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
         for b, flown in zip(group, fly_together([staged_steps(b.stack, b.options, True) for b in group])):
             b.flown = flown
     rows = [_row(b, file) for b in built]
-    _let_go([owner for b in built for owner in (b.rocket, b.vehicle)] + rockets)   # (a staged design's others too)
+    # (a staged design's other configurations too, and the wide fins' readings)
+    _let_go([owner for b in built for owner in (b.rocket, b.vehicle)] + rockets + readings)
     drag_chunk.let_go()
     return rows
 
