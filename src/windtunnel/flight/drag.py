@@ -289,6 +289,7 @@ class _Constants:
     rounded_edges: bool = False   # some fin edges rounded (ROUNDED_LE): the rounded leading edge's C_D is needed
 
 
+@kept.hash_kept   # (a staged sweep's flights find each body's drag table by its model: 3 look-ups a variant)
 @dataclass(frozen=True)
 class DragModel:
     """A rocket's drag build-up with its geometry reduced to a handful of areas (fast to evaluate)."""
