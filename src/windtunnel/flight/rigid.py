@@ -640,10 +640,20 @@ def _cut(flight: RigidFlight, segments: list, t_cut: float):
     row = [math.sqrt(k1[3] ** 2 + k1[4] ** 2 + k1[5] ** 2), flight.body.airspeed(t_cut, state) / a,
            flight.body.alpha(t_cut, state), axial_acceleration(state, k1)]
     keep = ts < t_cut
-    segments[k] = (np.append(ts[keep], t_cut), np.column_stack([ys[:, keep], state[:6]]), desc,
-                   np.column_stack([extra[:, keep], row]), np.column_stack([full[:, keep], state]))
+    n = int(np.count_nonzero(keep))
+    keep = slice(0, n) if keep[:n].all() else keep   # (a segment's samples in time order: those before, a first run)
+    segments[k] = (np.append(ts[keep], t_cut), _with_column(ys[:, keep], state[:6]), desc,
+                   _with_column(extra[:, keep], row), _with_column(full[:, keep], state))
     del segments[k + 1:]
     return t_cut, state
+
+
+def _with_column(rows: np.ndarray, column) -> np.ndarray:
+    """``np.column_stack([rows, column])`` of a 2-d ``rows``, filled in place."""
+    out = np.empty((rows.shape[0], rows.shape[1] + 1))
+    out[:, :-1] = rows
+    out[:, -1] = column
+    return out
 
 
 TUMBLE_ALPHA = math.radians(45.0)   # beyond this, with the air still gripping, the rocket is not flying nose first

@@ -24,8 +24,8 @@ from .atmosphere import G0, Atmosphere
 from .body import FallRows, FreeRows, RailRows, powers, squares
 from .recovery import MAX_DESCENT, terminal_speed
 from .rigid import (_ATOL, _DP_A, _DP_B, _DP_C, _DP_E, BURN_STEP, COAST_STEP, DESCENT_STEP, RAIL_STEP, RTOL, SETTLED,
-                    SETTLED_HEIGHTS, Descent, Free, Rail, _crossing, _dp45, _drag_time, _normalise, axial_acceleration,
-                    own_atmosphere)
+                    SETTLED_HEIGHTS, Descent, Free, Rail, _crossing, _dp45, _drag_time, _normalise, _with_column,
+                    axial_acceleration, own_atmosphere)
 from .vehicle import MIN_TRAVEL, rail_travel
 
 _TOLERANCE = np.array(_ATOL)[:, None]   # per state component, as _dp45 takes them
@@ -209,7 +209,7 @@ def _finish(d: Descent, end: tuple, apogee, times: np.ndarray, states: np.ndarra
     events, flight = d.events, d.flight
     if end[0] == "landed":
         _, _, landing, (tl, sl, row) = end
-        t, full, extra = np.append(t, tl), np.column_stack([full, sl]), np.column_stack([extra, row])
+        t, full, extra = np.append(t, tl), _with_column(full, sl), _with_column(extra, row)
         events["landing"] = landing
         d.rec.segments.append((t, full[:6], True, extra, full))
         return None
