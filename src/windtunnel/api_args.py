@@ -55,6 +55,29 @@ def option(command: str, name: str, value, field: str):
         raise InputError("", field, exc.message) from None
 
 
+def ground_temperature(value, field: str, offset: float = 0.0) -> float:
+    """A launch site's ground temperature in K from ``value`` written with its unit ("30 C", "86 F", "303 K"), as
+    --temperature reads it (``limits.temperature_c``); a bare number is refused naming the readings that are a
+    launch day's (30 is 30 °C or 30 °F, never the 30 K SI would read), as is one beside a ``temperature_offset``."""
+    from . import limits
+    if offset != 0.0:
+        raise InputError("", field, "give the temperature or the temperature_offset, not both")
+    if isinstance(value, bool) or not isinstance(value, (str, Real)):
+        raise InputError("", field, f"expected a temperature with its unit, such as \"30 C\", got {value!r}"[:200])
+    from .units import UnitError, split
+    try:
+        number, unit = (value, "") if isinstance(value, Real) else split(value, "")
+    except UnitError:
+        number, unit = None, "?"   # (temperature_c says what it is not)
+    if not unit:
+        site = limits.RANGES["site_temperature"]
+        readings = [f'"{number:g} {u}" ({c:.0f} °C)' for u in ("C", "F", "K")
+                    if site.low <= (c := limits.TEMPERATURE_UNITS[u.lower()](number)) <= site.high]
+        said = f"give {' or '.join(readings)}" if readings else "no reading of it (°C, °F or K) is a launch day's"
+        raise InputError("", field, f"a bare {number:g} has no unit: {said}")
+    return limits.temperature_c(value, "", field) + 273.15
+
+
 def flag(value, field: str) -> bool:
     """A yes / no argument (an option's flag): a bool, not a string ("no" is true)."""
     if not isinstance(value, bool):

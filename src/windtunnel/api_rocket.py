@@ -27,8 +27,9 @@ def checked(rocket):
     if not rocket.body:
         raise InputError(file, "Rocket.body", "is empty: a rocket has a body (a nose, tubes, transitions)")
     _body(rocket.body, "Rocket.body", file)
+    measured = rocket.mesh is not None   # a mesh's fins whose plates gave no thickness are read 0 (fins.py)
     for i, fins in enumerate(rocket.fins):
-        _fins(fins, f"Rocket.fins[{i}]", file, rocket.body)
+        _fins(fins, f"Rocket.fins[{i}]", file, rocket.body, measured)
     for i, item in enumerate(rocket.masses):
         where = f"Rocket.masses[{i}] ({item.name!r})"
         _number(item.mass, f"{where}.mass", file, "a mass in kg", low=0.0)
@@ -61,7 +62,7 @@ def checked(rocket):
         if pod.body:
             _body(pod.body, f"{where}.body", file)
         for k, fins in enumerate(pod.fins):
-            _fins(fins, f"{where}.fins[{k}]", file, pod.body)
+            _fins(fins, f"{where}.fins[{k}]", file, pod.body, measured)
     return rocket
 
 
@@ -134,7 +135,7 @@ def _body(body, where: str, file: str) -> None:
                                  "(dataclasses.replace of one leaves the next where it was)")
 
 
-def _fins(fins, where: str, file: str, body) -> None:
+def _fins(fins, where: str, file: str, body, measured: bool = False) -> None:
     at = f"{where} ({fins.name!r})"
     _count(fins.count, f"{at}.count", file)
     points = fins.planform
@@ -146,7 +147,13 @@ def _fins(fins, where: str, file: str, body) -> None:
     if not fins.span > 0:   # (a root chord of 0, as a mesh's fins may be read, is the fins check's to fail)
         raise InputError(file, f"{at}.planform", "expected a span outward from the root chord on y = 0 (y > 0)")
     _number(fins.x_root_le, f"{at}.x_root_le", file, "a position in m from the nose tip")
-    _number(fins.thickness, f"{at}.thickness", file, "a thickness in m", low=0.0)   # (0: a mesh's, unmeasured)
+    _number(fins.thickness, f"{at}.thickness", file, "a thickness in m", low=0.0)
+    # 0 only from a mesh, whose fin plates may give none (``measured``); built in code it read GO, warned "thinner
+    # than paper"
+    if fins.thickness == 0 and not measured:
+        raise InputError(file, f"{at}.thickness", "0 m: a fin has a thickness, which sets its mass and "
+                                                  "drag (a design file and an .ork refuse 0 too): give it in metres, "
+                                                  "1/8 in = 0.003175")
     _number(fins.body_radius, f"{at}.body_radius", file, "a radius in m", low=0.0)
     for name in ("roll", "cant"):
         _number(getattr(fins, name), f"{at}.{name}", file, "an angle in radians")

@@ -26,7 +26,7 @@ constant g0: at 9.5 km above a 1401 m site on a 37.8 °C day the two columns dif
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import InitVar, dataclass, field
 
 G0 = 9.80665            # m/s², standard gravity (USSA76)
 R_STAR = 8314.32        # J/(kmol·K), USSA76 gas constant
@@ -166,12 +166,19 @@ class Atmosphere:
     temperature_offset: float = 0.0  # K: the ground's temperature less the standard day's at the site
     _layers: tuple = field(default=_LAYERS, init=False, repr=False, compare=False)         # site_column
     _pressures: tuple = field(default=_PRESSURES, init=False, repr=False, compare=False)   # site_column
+    # the ground's temperature with its unit, "30 C", "86 F", "303 K", as --temperature takes it (in place of the
+    # offset; a bare number is refused: 30 meant °C was a TypeError, and in SI it would be 30 K)
+    temperature: InitVar[object] = None
 
-    def __post_init__(self):
+    def __post_init__(self, temperature=None):
         # built from Python, checked as Wind is: a string ("1400 m") is refused naming the argument, not concatenated
         from ..api_args import real
         real(self.site_altitude, "Atmosphere.site_altitude", "a number of metres above sea level")
         real(self.temperature_offset, "Atmosphere.temperature_offset", "a number of kelvin")
+        if temperature is not None:
+            from ..api_args import ground_temperature
+            kelvin = ground_temperature(temperature, "Atmosphere.temperature", self.temperature_offset)
+            object.__setattr__(self, "temperature_offset", kelvin - standard(self.site_altitude)[0])
         layers, pressures = site_column(self.site_altitude, self.temperature_offset)
         object.__setattr__(self, "_layers", layers)
         object.__setattr__(self, "_pressures", pressures)
