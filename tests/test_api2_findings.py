@@ -49,3 +49,70 @@ def test_atmosphere_takes_a_ground_temperature_with_its_unit():
     cool = windtunnel.Launch(atmosphere=windtunnel.Atmosphere(temperature="0 C"))
     alpha = EXAMPLES / "alpha.toml"
     assert windtunnel.fly(alpha, launch=hot).apogee.altitude > windtunnel.fly(alpha, launch=cool).apogee.altitude
+
+
+def test_a_results_repr_is_one_short_line_its_data_kept(tmp_path):
+    """demo() and fly() results printed 2–35 KB of repr in a notebook (every array of a Flight). Each result's repr
+    is now one line, its verdict, margins, apogee …, said as the result's own fields are; the data stays in them."""
+    import math
+    alpha = EXAMPLES / "alpha.toml"
+    checked, flight, exp = windtunnel.assess(alpha), windtunnel.fly(alpha), windtunnel.pivot(alpha)
+    said = repr(checked)
+    assert said.startswith("<Analysis 'Alpha-like': go, stable; margin ")
+    assert f"{checked.launch_margin.calibers:.2f} cal at launch, {checked.burnout_margin.calibers:.2f} cal" in said
+    assert f"{len(checked.checks)} checks, none failing" in said
+    said = repr(flight)
+    assert f"apogee {flight.apogee.altitude:.1f} m at {flight.apogee.time:.2f} s" in said
+    assert f"{len(flight.t)} samples" in said and len(flight.t) > 100
+    said = repr(exp)
+    assert f"CP reading {exp.low_alpha.cp:.3f} m at 15°, {exp.high_alpha.cp:.3f} m at 90°" in said
+    assert "α 0–90° (91 angles)" in said
+    demo = windtunnel.demo(alpha, tmp_path / "pivot.gif", duration=1.0)
+    assert repr(demo) == (f"<Demo '{tmp_path / 'pivot.gif'}': {demo.frames} frames at 15 fps, {demo.size[0]}×"
+                          f"{demo.size[1]} px; returns, holds, points downstream (.to_dict() for all)>")
+    sheet = windtunnel.worksheet(alpha, tmp_path / "sheet.pdf")
+    assert f"{sheet.pages} pages (a4), 1 cutout sheet; centre of lateral area {sheet.lateral_centroid:.3f} m" in \
+        repr(sheet)
+    incomplete = windtunnel.analyze(windtunnel.load(ROOT / "meshes" / "alpha.stl"))   # a bare mesh: no margin said
+    assert repr(incomplete).startswith("<Analysis 'alpha': incomplete: ") and " cal" not in repr(incomplete)
+    for result in (checked, flight, exp, incomplete, demo, sheet, windtunnel.analyze(alpha)):
+        assert len(repr(result)) < 400 and "\n" not in repr(result) and repr(result).endswith("(.to_dict() for all)>")
+    assert math.isclose(flight.to_dict()["apogee"]["altitude"], flight.apogee.altitude)
+
+
+def test_pivot_takes_a_sub_degree_release_with_its_unit_and_a_degree_grid_by_alpha_deg():
+    """A sub-degree release could not be asked for: displacements=(0.5,) was refused as radians (the CLI's --low
+    only warns), and an α grid in degrees (numpy.linspace(0, 1.5, 16)) was taken as radians, 0–86°. Now a
+    displacement may carry its unit ("0.5 deg", "0.2618 rad"), a bare fraction still refused naming both readings,
+    and alpha_deg= is the grid in degrees (alpha= in radians, as a Launch's angle and angle_deg)."""
+    import math
+
+    import numpy as np
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    half = windtunnel.pivot(rocket, displacements=("0.5 deg", 90))
+    assert half.low_alpha.displacement == pytest.approx(math.radians(0.5))
+    # the reading at 0.5° is the model's CP there, between Barrowman's (α → 0) and the one at 15°
+    assert half.low_alpha.cp == pytest.approx(half.low_alpha.model_cp, abs=2e-3)
+    assert windtunnel.pivot(rocket).low_alpha.cp < half.low_alpha.cp <= half.barrowman_cp + 1e-9
+    same = windtunnel.pivot(rocket, displacements=(f"{math.radians(15)} rad", "90°"))
+    assert same.low_alpha.cp == pytest.approx(windtunnel.pivot(rocket).low_alpha.cp, abs=1e-9)
+    with pytest.raises(InputError, match=r'displacements\[0\]: 0.5 reads as radians \(0.5 rad = 28.65°.*give 28.6 for '
+                                         r'0.5 rad, or "0.5 deg" for 0.5°'):
+        windtunnel.pivot(rocket, displacements=(0.5, 90))
+    with pytest.raises(InputError, match=r"displacements\[0\]: '0.5' has no unit"):
+        windtunnel.pivot(rocket, displacements=("0.5",))
+    with pytest.raises(InputError, match=r"displacements\[1\]: "):
+        windtunnel.pivot(rocket, displacements=(15, "100 deg"))
+    grid = np.linspace(0, 1.5, 16)
+    degrees = windtunnel.pivot(rocket, alpha_deg=grid)
+    assert degrees.sweep.alpha == pytest.approx(np.radians(grid))
+    assert "α 0–1.5° (16 angles)" in repr(degrees) and "α 0–85.94° (16 angles)" in repr(windtunnel.pivot(
+        rocket, alpha=grid))   # the same numbers as radians: the repr says which was run
+    assert windtunnel.pivot.run(rocket, alpha_deg=list(range(0, 91, 5))).to_dict() == \
+        windtunnel.pivot(rocket, alpha=np.radians(np.arange(0.0, 91.0, 5.0))).to_dict()
+    with pytest.raises(InputError, match="alpha_deg: give the α grid once"):
+        windtunnel.pivot(rocket, alpha=np.radians(grid), alpha_deg=grid)
+    with pytest.raises(InputError, match=r"alpha_deg: the α grid rises from 0 .* to at most 90°"):
+        windtunnel.pivot(rocket, alpha_deg=[0, 45, 120])
+    with pytest.raises(InputError, match=r"reads as degrees .*: give alpha_deg=\[0, 1, 2, 3\]"):
+        windtunnel.pivot(rocket, alpha=[0, 1, 2, 3])

@@ -57,6 +57,10 @@ class Analysis:
                              warnings=warnings, extras={} if extras is None else extras, envelope=envelope,
                              checks=checks, ready=ready, cg_given=cg_given, predicted_cg=predicted_cg)
 
+    def __repr__(self) -> str:   # one line in a notebook, not every array (summaries.py)
+        from .summaries import analysis
+        return analysis(self)
+
     def component_pairs(self) -> list[tuple]:
         """(mass part or None, aerodynamic component or None) per part, paired by the model object they
         are of (never by name: two fin sets may share one), then the aerodynamic components with no mass."""

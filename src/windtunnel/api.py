@@ -116,13 +116,15 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
 
 
 @_named_options
-def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None):
+def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None,
+          alpha_deg=None):
     """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads (the ``windtunnel.pivot``
-    module's call): ``alpha`` in radians, ``displacements`` in degrees; ``run`` holds each argument."""
+    module's call): ``alpha`` in radians or ``alpha_deg`` in degrees, ``displacements`` in degrees or each with its
+    unit ("0.5 deg"); ``run`` holds each argument."""
     from .model import Rocket
     from .pivot import run
     return run(design if isinstance(design, Rocket) else _rocket(design), alpha, pivots, displacements, mach,
-               coefficients)
+               coefficients, alpha_deg)
 
 
 def fly(design, launch=None, method: str = "rigid", **options):

@@ -184,14 +184,23 @@ def coefficients(value):
     return value
 
 
-def pivot_grid(rocket, alpha, pivots, displacements):
+def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_deg=None):
     """(``alpha``, ``pivots``, ``displacements``) of ``windtunnel.pivot`` as the pivot command holds --alpha (from 0
-    to at most 90°, rising; here radians), --pivots (2–100,000, or positions inside the rocket, as demo's --pivot),
-    --low and --high (over 0 to 90°), and the map's cells (pivots × angles) to its memory limit."""
+    to at most 90°, rising; ``alpha`` in radians, or ``alpha_deg`` in degrees, as a Launch's angle and angle_deg),
+    --pivots (2–100,000, or positions inside the rocket, as demo's --pivot), --low and --high (over 0 to 90°:
+    degrees, or an angle with its unit, "0.5 deg"), and the map's cells (pivots × angles, ``default_angles`` with no
+    grid) to its memory limit."""
     import numpy as np
 
     from . import limits
-    if alpha is not None:
+    if alpha_deg is not None:
+        if alpha is not None:
+            raise InputError("", "alpha_deg", "give the α grid once: alpha in radians or alpha_deg in degrees")
+        alpha = np.radians(_numbers(alpha_deg, "alpha_deg", "angles of attack in degrees"))
+        if alpha.size < 2 or alpha[0] != 0 or np.any(np.diff(alpha) <= 0) or alpha[-1] > math.pi / 2 + 1e-12:
+            raise InputError("", "alpha_deg", "the α grid rises from 0 (the released state each pivot starts from) "
+                                              "to at most 90°, as --alpha 0:STOP:STEP")
+    elif alpha is not None:
         alpha = _numbers(alpha, "alpha", "angles of attack in radians")
         limits.check_count("alpha_angles", alpha.size, "", "alpha")
         degrees = np.degrees(alpha)
@@ -201,9 +210,12 @@ def pivot_grid(rocket, alpha, pivots, displacements):
                 degrees[-1] > limits.RANGES["alpha"].high:   # (one angle was pivot.sweep's raw ValueError)
             said = values_said(alpha[:6]).rstrip("]") + (", …]" if alpha.size > 6 else "]")
             reads = (f"; {said} reads as degrees ({alpha[0]:g}–{alpha[-1]:g}°, as radians {degrees[0]:.4g}–"
-                     f"{degrees[-1]:.4g}°): give numpy.radians(alpha)" if whole or alpha[-1] > math.pi / 2 else "")
+                     f"{degrees[-1]:.4g}°): give alpha_deg={said}" if whole or alpha[-1] > math.pi / 2 else "")
             raise InputError("", "alpha", "the α grid rises from 0 (the released state each pivot starts from) to "
-                                          f"at most π/2 rad (90°), as --alpha 0:STOP:STEP; alpha is in radians{reads}")
+                                          f"at most π/2 rad (90°), as --alpha 0:STOP:STEP; alpha is in radians (in "
+                                          f"degrees: alpha_deg){reads}")
+    if alpha is not None:
+        limits.check_count("alpha_angles", alpha.size, "", "alpha_deg" if alpha_deg is not None else "alpha")
     if isinstance(pivots, Integral) and not isinstance(pivots, bool):
         pivots = option("pivot", "pivots", pivots, "pivots")
         count = pivots
@@ -215,22 +227,41 @@ def pivot_grid(rocket, alpha, pivots, displacements):
             raise InputError("", "pivots", f"expected two or more positions rising from the nose tip aft, got "
                                            f"{values_said(positions)}"[:200])
         count = pivots.size
-    from .pivot import alpha_grid
-    angles = (alpha_grid() if alpha is None else alpha).size   # (run's default grid, 0–90° by 1°)
+    angles = default_angles if alpha is None else alpha.size
     limits.check_count("pivot_cells", count * angles, "", "pivots × alpha angles")
     if isinstance(displacements, (str, bytes)) or not hasattr(displacements, "__iter__"):
         raise InputError("", "displacements", f"expected angles in degrees, such as (15, 90), got "
                                               f"{displacements!r}"[:200])
-    displacements = tuple(option("pivot", "low", d, f"displacements[{i}]") for i, d in enumerate(displacements))
+    displacements = tuple(_release(d, f"displacements[{i}]") for i, d in enumerate(displacements))
     if not displacements:
         raise InputError("", "displacements", "expected at least one angle in degrees, such as (15, 90)")
-    from .units import bare_radians
-    for i, d in enumerate(displacements):   # (--low's warning, refused here: the API has no stderr to say it on)
-        if bare_radians(d, math.pi / 2):
-            raise InputError("", f"displacements[{i}]", f"{d:g} reads as radians ({d:g} rad = {math.degrees(d):.4g}°; "
-                                                        f"no pivot is released by a fraction of a degree or two), but "
-                                                        f"displacements are in degrees: give {math.degrees(d):.3g}")
     return alpha, pivots, displacements
+
+
+def _release(value, field: str) -> float:
+    """A release angle in degrees as --low and --high take one (over 0 to 90°): a number of degrees, or a string
+    with its unit ("0.5 deg", "0.26 rad"). A bare fraction up to π/2 reads as radians (``units.bare_radians``),
+    where --low only warns: refused naming both readings (the API has no stderr to say it on)."""
+    from .units import bare_radians
+    if isinstance(value, str):
+        from .units import UnitError, parse, split
+        try:
+            number, unit = split(value, "")
+            degrees = parse(value, "angle", "deg")
+        except UnitError as exc:
+            raise InputError("", field, str(exc)) from None
+        if not unit:
+            raise InputError("", field, f"{value!r} has no unit: give a number of degrees, or its unit "
+                                        f"(\"{number:g} deg\")")
+        value = degrees
+    else:
+        value = real(value, field, "an angle in degrees, or one with its unit (\"0.5 deg\")")
+        if bare_radians(value, math.pi / 2):
+            raise InputError("", field, f"{value:g} reads as radians ({value:g} rad = {math.degrees(value):.4g}°; "
+                                        f"a release by a fraction of a degree or two is rare), but displacements are "
+                                        f"in degrees: give {math.degrees(value):.3g} for {value:g} rad, or "
+                                        f"\"{value:g} deg\" for {value:g}°")
+    return option("pivot", "low", value, field)
 
 
 def pivot_readings(exp, pivots):

@@ -543,6 +543,10 @@ class Experiment:
     inertia: float              # about the CG, kg·m²
     outline: object = field(default=None, repr=False, compare=False)   # shapely side outline at lateral_roll
 
+    def __repr__(self) -> str:   # one line in a notebook, not every array (summaries.py)
+        from .summaries import experiment
+        return experiment(self)
+
     @property
     def low_alpha(self) -> Reading:
         return self.readings[0]
@@ -582,11 +586,12 @@ class Experiment:
 
 
 def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0, 90.0), mach: float = 0.3,
-        coefficients=None) -> Experiment:
-    """The emulated pivot experiment on ``rocket``: ``alpha`` the α grid in radians (default 0–90° by 1°; a grid
-    of whole numbers or past π/2 reads as degrees and is refused), ``pivots`` a count spread nose to tail or the
-    positions in m from the nose tip (refused where they find no reading), ``displacements`` in degrees (the memo's
-    ~15° and ~90°; a fraction up to π/2 reads as radians and is refused), ``mach`` 0–3. Each argument is held as
+        coefficients=None, alpha_deg=None) -> Experiment:
+    """The emulated pivot experiment on ``rocket``: ``alpha`` the α grid in radians, or ``alpha_deg`` in degrees
+    (default 0–90° by 1°; a radian grid of whole numbers or past π/2 reads as degrees and is refused), ``pivots`` a
+    count spread nose to tail or the positions in m from the nose tip (refused where they find no reading),
+    ``displacements`` in degrees, or each with its unit ("0.5 deg": the memo's ~15° and ~90°; a bare fraction up
+    to π/2 reads as radians and is refused), ``mach`` 0–3. Each argument is held as
     the pivot command holds its option (``api_args.pivot_grid``), a Rocket built in code as ``windtunnel.load``
     holds a file: one ``InputError`` naming it. The commands, whose options click has checked, call ``experiment``.
 
@@ -600,7 +605,7 @@ def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0,
     from .api_rocket import checked
     mach = number(mach, "mach", "mach")
     rocket = checked(rocket)
-    alpha, pivots, displacements = pivot_grid(rocket, alpha, pivots, displacements)
+    alpha, pivots, displacements = pivot_grid(rocket, alpha, pivots, displacements, alpha_grid().size, alpha_deg)
     return pivot_readings(experiment(rocket, alpha, pivots, displacements, mach, held(coefficients)), pivots)
 
 

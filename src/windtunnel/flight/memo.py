@@ -45,6 +45,10 @@ class HandMethod:
     # V_v2 − g t_c: the drag-free path's vertical speed at the ejection (m/s; > 0 still climbing), None without one
     ejection_vertical_speed: float | None = None
 
+    def __repr__(self) -> str:   # one line in a notebook, not every array (summaries.py)
+        from ..summaries import hand_method
+        return hand_method(self)
+
     def to_dict(self) -> dict:
         from ..plain import plain
 

@@ -117,6 +117,10 @@ class Flight:
     ascent_max_mach: float | None = None
     fall: Event | None = None
 
+    def __repr__(self) -> str:   # one line in a notebook, not every array (summaries.py)
+        from ..summaries import flight
+        return flight(self)
+
     @property
     def speed(self) -> np.ndarray:
         if self.vy is None:

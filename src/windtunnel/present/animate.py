@@ -66,6 +66,10 @@ class Demo:
     pivot_pixels: tuple[tuple[float, float], ...]  # per tunnel, the pivot's (column, row) in every frame
     angle_texts: tuple[tuple[str, ...], ...]       # per frame, per tunnel, the angle as drawn
 
+    def __repr__(self) -> str:   # one line in a notebook, not every array (summaries.py)
+        from ..summaries import demo
+        return demo(self)
+
     def to_dict(self) -> dict:
         from ..plain import plain
 

@@ -95,6 +95,10 @@ class Worksheet:
     no_go: str = ""                  # analyze's reason where it judges the rocket no-go ("" otherwise, or not asked)
     incomplete: str = ""             # likewise where it judges it incomplete and the model is not (no motor …)
 
+    def __repr__(self) -> str:   # one line in a notebook, not every array (summaries.py)
+        from ..summaries import worksheet
+        return worksheet(self)
+
     def to_dict(self) -> dict:
         return {"name": self.name, "paper": self.paper, "cutout_sheets": self.sheets, "pages": self.pages,
                 "lateral_area": {"centroid": float(self.lateral_centroid)}, "launch": {"cg": _known(self.cg)},
