@@ -116,3 +116,31 @@ def test_pivot_takes_a_sub_degree_release_with_its_unit_and_a_degree_grid_by_alp
         windtunnel.pivot(rocket, alpha_deg=[0, 45, 120])
     with pytest.raises(InputError, match=r"reads as degrees .*: give alpha_deg=\[0, 1, 2, 3\]"):
         windtunnel.pivot(rocket, alpha=[0, 1, 2, 3])
+
+
+def test_load_mass_and_wall_take_their_unit_and_a_bare_slip_names_both_readings():
+    """load(mass=) was grams and wall= mm where the API is otherwise SI, with no word of it: a 45 g print given as
+    mass=0.045 (kg meant) was refused as 0.045 g pointing at --mass. Now both take their unit ("45 g", "0.045 kg",
+    "0.8 mm"); a bare number keeps its meaning (g, mm: a call written so reads as before), and a bare one no rocket
+    or print has is refused naming both readings, its hint said as load's argument, not the command's option."""
+    mesh = ROOT / "meshes" / "alpha.stl"
+    grams = windtunnel.load(mesh, mass=45)
+    for same in ("45 g", "0.045 kg", "45 grams"):
+        assert windtunnel.load(mesh, mass=same).masses[0].mass == pytest.approx(grams.masses[0].mass)
+    assert grams.masses[0].mass == pytest.approx(0.045)
+    shell = windtunnel.load(mesh, wall=0.8)
+    assert windtunnel.analyze(windtunnel.load(mesh, wall="0.8 mm")).launch.mass == \
+        pytest.approx(windtunnel.analyze(shell).launch.mass)
+    with pytest.raises(InputError) as refused:
+        windtunnel.load(mesh, mass=0.045)
+    said = str(refused.value)
+    assert said.startswith(f"{mesh}: mass: 0.045 g over the mesh's volume") and 'did you mean mass="45 g"?' in said
+    assert 'a bare mass is read in grams, as --mass reads it' in said and 'mass="0.045 kg" or mass="0.045 g"' in said
+    assert "--mass \"" not in said
+    with pytest.raises(InputError, match=r'wall: 0.0008 mm is no printed wall .*wall="0.0008 m" or '
+                                         r'wall="0.0008 mm"'):
+        windtunnel.load(mesh, wall=0.0008)
+    with pytest.raises(InputError, match=r'units: the rocket is 270 m long.*did you mean units="mm" \(0.27 m\)'):
+        windtunnel.load(mesh, units="m")
+    with pytest.raises(InputError, match=r'mass: .*did you mean units="mm"'):   # not '--units mm'
+        windtunnel.load(mesh, units="cm", mass=45)

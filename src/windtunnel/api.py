@@ -9,6 +9,8 @@ ValueError (the one rule of ``refusals``: a flight with no motor, of a mass or a
 from __future__ import annotations
 
 import math
+import re
+from numbers import Real
 from pathlib import Path
 
 
@@ -31,7 +33,9 @@ def load(path, **options):
     """``windtunnel.load``: a design file (.toml), a mesh (.stl, …) or an OpenRocket file (.ork) read into a
     ``Rocket`` (``inputs.load``; ``options`` the mesh reader's: units, axis, nose, material, density, …), refused
     as every command refuses it: a length no rocket has (a mesh read in the wrong unit) or heavier than its outline
-    full of steel (``plausibility.refuse_implausible``).
+    full of steel (``plausibility.refuse_implausible``). A mesh's ``mass`` and ``wall`` take their unit, ``"45 g"``,
+    ``"0.8 mm"``; a bare number is read as --mass and --wall read it, in g and mm, not SI (kept for the calls
+    written so; write the unit), and one no rocket or print has is refused naming both readings.
 
         >>> import windtunnel
         >>> round(windtunnel.load("meshes/alpha.stl", material="PLA").length, 3)   # m
@@ -52,13 +56,38 @@ def load(path, **options):
     except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
         missing = exc.field == "" and options.get("extras") is not None and exc.file == str(options["extras"])
         field = "extras" if missing else _ARGUMENTS.get(exc.field, exc.field)
-        raise InputError(exc.file, field, exc.message) from None
-    refuse_implausible(rocket, str(path), "units" in options)
+        raise InputError(exc.file, field, _as_arguments(exc.message) + _bare_reading(field, options)) from None
+    try:
+        refuse_implausible(rocket, str(path), "units" in options)
+    except InputError as exc:
+        raise InputError(exc.file, _ARGUMENTS.get(exc.field, exc.field), _as_arguments(exc.message)) from None
     return rocket
 
 
 _ARGUMENTS = {"--with": "extras", "--motor": "motors", **{f"--{name}": name for name in (
     "units", "axis", "nose", "material", "density", "wall", "infill", "mass", "stage", "config")}}
+# a refusal's hint as the command's option ('--mass "45 g"', "--units cm"), said as load's argument ('mass="45 g"')
+_HINT = re.compile(r'(--with|--motor|--[a-z]+)(?: ("[^"]*")| (mm|cm|in|ft|m)\b)')
+
+
+def _as_arguments(message: str) -> str:
+    def said(hint) -> str:
+        name = _ARGUMENTS.get(hint.group(1))
+        if name is None:
+            return hint.group(0)
+        return f'{name}={hint.group(2) or chr(34) + hint.group(3) + chr(34)}'
+    return _HINT.sub(said, message)
+
+
+def _bare_reading(field: str, options: dict) -> str:
+    """Where a bare ``mass`` or ``wall`` is refused, both its readings: load takes them as --mass and --wall do, in g
+    and mm (so a call written so keeps its meaning), where the rest of the API is SI (kg, m)."""
+    value = options.get(field)
+    if field not in ("mass", "wall") or isinstance(value, bool) or not isinstance(value, Real):
+        return ""
+    unit, si, said = ("g", "kg", "grams") if field == "mass" else ("mm", "m", "mm")
+    return (f" (a bare {field} is read in {said}, as --{field} reads it, where the rest of the API is SI: write its "
+            f'unit, {field}="{value:g} {si}" or {field}="{value:g} {unit}")')
 
 
 def _path(value, field: str, what: str) -> None:
