@@ -144,3 +144,47 @@ def test_load_mass_and_wall_take_their_unit_and_a_bare_slip_names_both_readings(
         windtunnel.load(mesh, units="m")
     with pytest.raises(InputError, match=r'mass: .*did you mean units="mm"'):   # not '--units mm'
         windtunnel.load(mesh, units="cm", mass=45)
+
+
+def _readme_block(marker: str) -> str:
+    """The README's first ```python block after ``marker``."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    after = text[text.index(marker):]
+    return after[after.index("```python\n") + len("```python\n"):after.index("\n```", after.index("```python"))]
+
+
+def test_the_readmes_rocket_built_in_code_runs_and_is_its_design_file():
+    """There was no documented way to build a Rocket or a Motor in code. The README's example, run in a fresh
+    Python as a notebook runs it, prints what it says; its Rocket is examples/alpha.toml with Estes_C6.eng, so its
+    margins, CG, CP and flight are the file's, and its checks go as api_rocket holds a file's."""
+    import subprocess
+    import sys
+    code = _readme_block("**A rocket built in code.**")
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "go 1.63"
+    scope: dict = {}
+    exec(compile(code.rsplit("\nprint(", 1)[0], "README", "exec"), scope)   # (its last line prints)
+    built, design = scope["rocket"], EXAMPLES / "alpha.toml"
+    mine, theirs = windtunnel.analyze(built), windtunnel.analyze(design)
+    for a, b in ((mine.launch_margin.calibers, theirs.launch_margin.calibers), (mine.launch.cg, theirs.launch.cg),
+                 (mine.burnout_margin.calibers, theirs.burnout_margin.calibers), (mine.aero.cp, theirs.aero.cp),
+                 (mine.launch.mass, theirs.launch.mass)):
+        assert a == pytest.approx(b, rel=1e-9)
+    assert windtunnel.fly(built).apogee.altitude == pytest.approx(windtunnel.fly(design).apogee.altitude, rel=1e-6)
+    with pytest.raises(InputError, match=r"Rocket.fins\[0\] \('fins'\).cant: 5 rad"):
+        windtunnel.analyze(replace(built, fins=(replace(built.fins[0], cant=5),)))
+
+
+def test_the_readmes_api_example_runs_in_a_fresh_python(tmp_path):
+    """The README's Python API block was run by no test: run as a notebook user pastes it, in a fresh Python in a
+    folder holding the examples, every line runs and writes the files it names."""
+    import shutil
+    import subprocess
+    import sys
+    shutil.copytree(EXAMPLES, tmp_path / "examples")
+    code = _readme_block("`motors` are commands only")
+    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.splitlines()[0].startswith("stable 1.63")
+    assert {"report.pdf", "pivot.gif", "sheet.pdf", "alpha.stl"} <= {p.name for p in tmp_path.iterdir()}
