@@ -341,5 +341,6 @@ def test_the_api_load_refuses_the_rocket_every_command_refuses(run_cli):
     mesh = str(ROOT / "meshes" / "alpha.stl")
     code, _, err = run_cli("analyze", mesh, "--units", "m", "--material", "PLA")
     assert code == 2 and "--units mm (0.27 m)" in err
-    with pytest.raises(windtunnel.InputError, match=r"--units: the rocket is 270 m long.*--units mm"):
+    # (said as load's argument, units="mm", as load's other refusals are: a correction of --units's wording)
+    with pytest.raises(windtunnel.InputError, match=r": units: the rocket is 270 m long.*units=\"mm\""):
         windtunnel.load(mesh, units="m", material="PLA")

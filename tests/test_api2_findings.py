@@ -188,3 +188,35 @@ def test_the_readmes_api_example_runs_in_a_fresh_python(tmp_path):
     assert run.returncode == 0, run.stderr
     assert run.stdout.splitlines()[0].startswith("stable 1.63")
     assert {"report.pdf", "pivot.gif", "sheet.pdf", "alpha.stl"} <= {p.name for p in tmp_path.iterdir()}
+
+
+def test_the_apis_argument_checks_stand_on_no_command_line_module():
+    """api_args reached into commands/ for click's option types (and pivot.run and api_args imported each other):
+    the API's checks now read the rules the commands build their click types from (option_rules), so a notebook's
+    analyze, assess and pivot load neither click nor a command, and each option's range is its argument's."""
+    import subprocess
+    import sys
+    code = ("import sys, windtunnel\nrocket = windtunnel.load('examples/alpha.toml')\n"
+            "windtunnel.analyze(rocket, mach=0.5); windtunnel.assess(rocket); windtunnel.pivot(rocket, pivots=50)\n"
+            "print(sorted(m for m in sys.modules if m == 'click' or m.startswith('windtunnel.commands')))")
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "[]"
+    import click
+    from windtunnel.commands import analyze, demo, fly, pivot
+    from windtunnel.option_rules import CHOICES, SPANS
+
+    def param(command, name):
+        return next(p for p in command.command.params if p.name == name).type
+    for command, name, rule in ((analyze, "min_margin", "min_margin"), (analyze, "max_margin", "max_margin"),
+                                (demo, "start", "release"), (demo, "duration", "demo_duration"),
+                                (demo, "fps", "demo_fps"), (demo, "dpi", "demo_dpi"), (pivot, "pivots", "pivots"),
+                                (pivot, "low", "release"), (pivot, "high", "release"), (fly, "dt", "flight_dt"),
+                                (fly, "delay", "delay"), (pivot, "cdc", "crossflow_cd")):
+        kind, span = param(command, name), SPANS[rule]
+        assert (kind.min, kind.max, kind.min_open) == (span.low, span.high, span.low_open), (name, kind)
+        assert isinstance(kind, click.IntRange) == span.whole
+    for command, name in ((fly, "method"), (fly, "eject")):
+        assert tuple(param(command, name).choices) == CHOICES[name]
+    with pytest.raises(InputError, match=r"^mach: 5 is outside 0–3"):   # was a ValueError past the argument checks
+        windtunnel.assess(EXAMPLES / "alpha.toml", mach=5)

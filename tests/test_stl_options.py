@@ -61,7 +61,7 @@ def test_units_option_overrides_and_warns_when_implausible(tmp_path, alpha_tris)
     mm = stl(tmp_path / "mm.stl", alpha_tris, "mm")
     from windtunnel.inputs import load   # the bare reader warns of a 270 m "rocket"; the API's load refuses it
     assert any("check the units" in w for w in load(mm, units="m").warnings)
-    with pytest.raises(windtunnel.InputError, match=r"270 m long.*--units mm \(0\.27 m\)"):
+    with pytest.raises(windtunnel.InputError, match=r"270 m long.*units=\"mm\" \(0\.27 m\)"):   # (load's argument)
         windtunnel.load(mm, units="m")
 
 

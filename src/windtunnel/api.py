@@ -226,7 +226,7 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     from .present import report as report_mod
 
     from .api_args import option
-    paper = option("report", "paper", paper, "paper")
+    paper = option("paper", paper, "paper")
     report_mod.check_names(path, png, fields=("path", "png"))
     rocket = design.rocket if isinstance(design, Analysis) else None
     for target, field in ((path, "path"), (png, "png")):
@@ -332,11 +332,12 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
     from .refusals import no_body, no_swing, refuse
 
     from . import limits
-    from .api_args import flag, option, real
+    from .api_args import flag, option, real, release
     from .api_launch import number
-    start_deg, duration, fps, dpi = (option("demo", name, value, field) for name, value, field in (
-        ("start", start_deg, "start_deg"), ("duration", duration, "duration"),
-        ("fps", fps, "fps"), ("dpi", dpi, "dpi")))   # as demo's --from, --duration, --fps, --dpi
+    start_deg = release(start_deg, "start_deg")   # as demo's --from: degrees, or with its unit ("0.5 deg")
+    duration, fps, dpi = (option(name, value, field) for name, value, field in (
+        ("demo_duration", duration, "duration"), ("demo_fps", fps, "fps"),
+        ("demo_dpi", dpi, "dpi")))   # as demo's --duration, --fps, --dpi
     speed = limits.check("tunnel_speed", real(speed, "speed", "a number in m/s"), "", "speed")   # as --speed's m/s
     free_flight, mach = flag(free_flight, "free_flight"), number(mach, "mach", "mach")
     rocket = _rocket(design)
@@ -365,7 +366,7 @@ def worksheet(design, path="worksheet.pdf", paper: str = "a4"):
     from .refusals import no_body, refuse
 
     from .api_args import option
-    paper = option("worksheet", "paper", paper, "paper")
+    paper = option("paper", paper, "paper")
     if not str(path).lower().endswith(".pdf"):   # as worksheet's -o: a PDF named "sheet.png" opens as nothing
         from .errors import InputError
         raise InputError(str(path), "path", "the worksheet is written as .pdf")
@@ -386,7 +387,7 @@ def export(design, path, unit: str = "mm") -> Path:
     """
     from .api_args import option
     from .model import Rocket
-    unit = option("export", "unit", unit, "unit")   # as export's --units
+    unit = option("length_unit", unit, "unit")   # as export's --units
     rocket = _rocket(design)
     out = Path(path)
     if out.suffix.lower() in (".toml", ".stl", ".obj", ".ply"):

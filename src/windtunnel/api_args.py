@@ -1,7 +1,8 @@
-"""The Python API's arguments held to what their commands' options take, by the commands' own checks: a CG by
-``--cg``'s (``commands.common.balance_point``), a number or a choice by its option's click type (``demo --fps``'s
-range is ``windtunnel.demo(fps=…)``'s). A string for a number is refused, not read (the API is in SI; "5" is no
-delay), as a bool is; each refusal is one ``InputError`` naming the argument."""
+"""The Python API's arguments held to what their commands' options take, by the rules both read: a CG by ``--cg``'s
+(``typed_lengths.balance_point``), a number or a choice by its option's rule (``option_rules``: ``demo --fps``'s range
+is ``windtunnel.demo(fps=…)``'s), a physical quantity by its range (``limits.RANGES``). None of it is the command line's
+(click's): the API's checks and the commands' stand on the same data. A string for a number is refused, not read (the
+API is in SI; "5" is no delay), as a bool is; each refusal is one ``InputError`` naming the argument."""
 from __future__ import annotations
 
 import math
@@ -13,7 +14,7 @@ from .errors import InputError
 def balance(value, rocket, field: str = "cg", fore: float = 0.1) -> float:
     """A measured balance point (m from the nose tip) as ``--cg`` takes one of ``rocket``: a point inside it, aft of
     ``fore`` of its length (0.5 m on a 0.27 m rocket was judged unstable at −11.5 cal), in --cg's words."""
-    from .commands.common import balance_point
+    from .typed_lengths import balance_point
     value = real(value, field, "a length in metres from the nose tip")
     if not math.isfinite(value):
         raise InputError("", field, f"must be a finite number (got {value!r})")
@@ -32,27 +33,18 @@ def real(value, field: str, what: str = "a number in SI units"):
     return value
 
 
-def option(command: str, name: str, value, field: str):
-    """``value`` as ``windtunnel COMMAND``'s option ``name`` (its click parameter) takes it, by that option's own type
-    (its range, finite, its choices), else an ``InputError`` naming ``field``: one rule for the command and its
+def option(name: str, value, field: str):
+    """``value`` as the option ``name`` takes it, by its rule: one of its choices (``option_rules.CHOICES``), a number
+    in its span (``option_rules.SPANS``: the range, whole numbers for a count), else a quantity in ``limits.RANGES``
+    (``mach``, as --mach holds it); else an ``InputError`` naming ``field``. One rule for a command and its
     function."""
-    import click
-    from importlib import import_module
-    params = import_module(f"windtunnel.commands.{command}").command.params
-    param = next(p for p in params if p.name == name)
-    kind = param.type
-    if isinstance(kind, click.Choice):
-        if not isinstance(value, str):
-            raise InputError("", field, f"expected one of {', '.join(kind.choices)}, got {value!r}"[:200])
-    elif isinstance(kind, click.types._NumberRangeBase):
-        whole = isinstance(kind, click.IntRange)
-        real(value, field, "a whole number" if whole else "a number")
-        if whole and not isinstance(value, Integral):   # (click's int() would cut 99.7 to 99)
-            raise InputError("", field, f"expected a whole number, got {value!r}")
-    try:
-        return kind.convert(value, param, None)
-    except click.BadParameter as exc:
-        raise InputError("", field, exc.message) from None
+    from .option_rules import CHOICES, SPANS, choice
+    if name in CHOICES:
+        return choice(name, value, field)
+    if name in SPANS:
+        return SPANS[name].check(value, field)
+    from . import limits
+    return limits.check(name, real(value, field, f"a number ({limits.RANGES[name].what})"), "", field)
 
 
 def ground_temperature(value, field: str, offset: float = 0.0) -> float:
@@ -100,6 +92,7 @@ def unknown(options: dict, known, function: str) -> None:
 
 
 FLY_OPTIONS = ("drag", "eject", "delay", "dt", "rtol", "launch_cg")   # windtunnel.fly's (flight.trajectory.fly's)
+OPTION_RULES = {"dt": "flight_dt"}   # an argument's rule where it is named otherwise (option_rules, limits)
 
 
 def fly_options(rocket, method, options: dict) -> tuple[str, dict]:
@@ -108,11 +101,11 @@ def fly_options(rocket, method, options: dict) -> tuple[str, dict]:
     the memo's method, the drag a drag model, ``launch_cg`` as --cg's point inside the rocket."""
     from .flight.drag import ConstantDrag, DragModel
     unknown(options, FLY_OPTIONS, "fly")
-    method = option("fly", "method", method, "method")
+    method = option("method", method, "method")
     checked = dict(options)
     for name in ("eject", "delay", "dt"):
         if options.get(name) is not None:
-            checked[name] = option("fly", name, options[name], name)
+            checked[name] = option(OPTION_RULES.get(name, name), options[name], name)
     if "dt" in options and method != "memo":   # as --dt without --method memo: a step no flight takes
         raise InputError("", "dt", f"is the time step of method='memo's fixed-step recipe; the {method} method "
                                    "chooses its own steps: give method='memo', or leave dt out")
@@ -158,8 +151,8 @@ def thresholds(value):
     the other), its ``unstable`` band a number at most its ``stable``."""
     from .stability import Thresholds
     instance(value, Thresholds, "thresholds", "windtunnel.stability.Thresholds")
-    stable = option("analyze", "min_margin", value.stable, "thresholds.stable")
-    over = option("analyze", "max_margin", value.overstable, "thresholds.overstable")
+    stable = option("min_margin", value.stable, "thresholds.stable")
+    over = option("max_margin", value.overstable, "thresholds.overstable")
     low = real(value.unstable, "thresholds.unstable")
     if not math.isfinite(low) or low > stable:
         raise InputError("", "thresholds.unstable", f"must be a finite number of calibers at most "
@@ -176,9 +169,9 @@ def coefficients(value):
     if value is None:
         return None
     instance(value, Coefficients, "coefficients", "windtunnel.aero.alpha.Coefficients")
-    for name in ("cdc", "eta", "fin_cn90"):
+    for name, rule in (("cdc", "crossflow_cd"), ("eta", "crossflow_eta"), ("fin_cn90", "fin_cn90")):
         if getattr(value, name) is not None:
-            option("pivot", name, getattr(value, name), f"coefficients.{name}")
+            option(rule, getattr(value, name), f"coefficients.{name}")
     if value.roll is not None and not math.isfinite(real(value.roll, "coefficients.roll", "radians")):
         raise InputError("", "coefficients.roll", f"must be a finite number of radians (got {value.roll!r})")
     return value
@@ -217,7 +210,7 @@ def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_
     if alpha is not None:
         limits.check_count("alpha_angles", alpha.size, "", "alpha_deg" if alpha_deg is not None else "alpha")
     if isinstance(pivots, Integral) and not isinstance(pivots, bool):
-        pivots = option("pivot", "pivots", pivots, "pivots")
+        pivots = option("pivots", pivots, "pivots")
         count = pivots
     else:
         positions = _numbers(pivots, "pivots", "a count or positions in metres from the nose tip")
@@ -232,16 +225,16 @@ def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_
     if isinstance(displacements, (str, bytes)) or not hasattr(displacements, "__iter__"):
         raise InputError("", "displacements", f"expected angles in degrees, such as (15, 90), got "
                                               f"{displacements!r}"[:200])
-    displacements = tuple(_release(d, f"displacements[{i}]") for i, d in enumerate(displacements))
+    displacements = tuple(release(d, f"displacements[{i}]") for i, d in enumerate(displacements))
     if not displacements:
         raise InputError("", "displacements", "expected at least one angle in degrees, such as (15, 90)")
     return alpha, pivots, displacements
 
 
-def _release(value, field: str) -> float:
-    """A release angle in degrees as --low and --high take one (over 0 to 90°): a number of degrees, or a string
-    with its unit ("0.5 deg", "0.26 rad"). A bare fraction up to π/2 reads as radians (``units.bare_radians``),
-    where --low only warns: refused naming both readings (the API has no stderr to say it on)."""
+def release(value, field: str) -> float:
+    """A release angle in degrees as pivot's --low and --high and demo's --from take one (over 0 to 90°): a number of
+    degrees, or a string with its unit ("0.5 deg", "0.26 rad"). A bare fraction up to π/2 reads as radians
+    (``units.bare_radians``), where --low only warns: refused naming both readings (the API has no stderr)."""
     from .units import bare_radians
     if isinstance(value, str):
         from .units import UnitError, parse, split
@@ -258,10 +251,10 @@ def _release(value, field: str) -> float:
         value = real(value, field, "an angle in degrees, or one with its unit (\"0.5 deg\")")
         if bare_radians(value, math.pi / 2):
             raise InputError("", field, f"{value:g} reads as radians ({value:g} rad = {math.degrees(value):.4g}°; "
-                                        f"a release by a fraction of a degree or two is rare), but displacements are "
-                                        f"in degrees: give {math.degrees(value):.3g} for {value:g} rad, or "
+                                        f"a release by a fraction of a degree or two is rare), but a release angle "
+                                        f"is in degrees: give {math.degrees(value):.3g} for {value:g} rad, or "
                                         f"\"{value:g} deg\" for {value:g}°")
-    return option("pivot", "low", value, field)
+    return option("release", value, field)
 
 
 def pivot_readings(exp, pivots):
@@ -302,9 +295,9 @@ def analyze_options(mach, min_margin, max_margin, wind_limit) -> dict:
     """``studies.assess.Conditions``' fields of ``assess``'s options, each as analyze's --mach, --min-margin,
     --max-margin and --wind-limit (m/s) hold it (its range, the required margin under the overstable one)."""
     from .api_launch import number
-    out = {"mach": option("analyze", "mach", mach, "mach"),
-           "min_margin": option("analyze", "min_margin", min_margin, "min_margin"),
-           "max_margin": option("analyze", "max_margin", max_margin, "max_margin")}
+    out = {"mach": option("mach", mach, "mach"),
+           "min_margin": option("min_margin", min_margin, "min_margin"),
+           "max_margin": option("max_margin", max_margin, "max_margin")}
     if out["max_margin"] <= out["min_margin"]:
         raise InputError("", "max_margin", f"must be larger than min_margin ({out['max_margin']:g} ≤ "
                                            f"{out['min_margin']:g})")

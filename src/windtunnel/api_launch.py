@@ -75,7 +75,7 @@ def checked(launch):
     number(wind.reference_height, "wind_height", "launch.wind.reference_height")
     number(wind.turbulence, "turbulence", "launch.wind.turbulence")
     from .api_args import option
-    option("fly", "seed", wind.seed, "launch.wind.seed")   # as --seed: from 0
+    option("seed", wind.seed, "launch.wind.seed")   # as --seed: from 0
     if wind.calm and wind.turbulence > 0:   # as fly's --turbulence of no --wind: gusts of no wind, dropped in silence
         raise InputError("", "launch.wind.turbulence", "of no wind: give its speed too (Wind(speed=…)), or leave "
                                                        "it out")

@@ -75,7 +75,8 @@ def demo(d) -> str:
 @_safe
 def worksheet(w) -> str:
     """A ``Worksheet``: its pages and the answers it prints."""
-    return (f"<Worksheet {w.name!r}: {_n(w.pages, 'page')} ({w.paper}), {_n(w.sheets, 'cutout sheet')}; centre of lateral area "
+    return (f"<Worksheet {w.name!r}: {_n(w.pages, 'page')} ({w.paper}), {_n(w.sheets, 'cutout sheet')}; "
+            f"centre of lateral area "
             f"{_m(w.lateral_centroid)}, CG {_m(w.cg)}, CP {_m(w.barrowman_cp)} {MORE}>")
 
 

@@ -10,6 +10,7 @@ import click
 
 from .. import limits, units
 from ..errors import InputError, printable
+from ..option_rules import CHOICES, SPANS
 
 
 class Finite(click.FloatRange):
@@ -131,7 +132,7 @@ class MeshUnit(click.Choice):
     """A mesh's length unit, short or spelled out as a design file's ``units`` takes it ("inches" → "in")."""
 
     def __init__(self):
-        super().__init__(["mm", "cm", "m", "in", "ft"])
+        super().__init__(list(CHOICES["length_unit"]))
 
     def convert(self, value, param, ctx):
         try:
@@ -153,50 +154,6 @@ def resolve_design(design: str | None) -> Path:
     path = default_design()
     click.echo(f"windtunnel: no design given; analysing the bundled example {path.name}", err=True)
     return path
-
-
-def parse_length(value: str | None, option: str, default_unit: str, plausible=None, readings=None,
-                 prefer: float | None = None, kind: str = "length", first: str | None = None) -> float | None:
-    """A CLI length such as "221 mm" (a bare number is in the design's own length unit).
-
-    ``plausible`` (a ``limits.Range``): a value outside it is an error naming the reading among ``readings``
-    (length units) that would fit, nearest ``prefer`` (m)
-    (``--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?``); ``first``: every reading
-    that fits named, that unit's first (``limits.implausible_length``); ``kind`` "height" takes km and miles too
-    (``units.HEIGHT``).
-    """
-    if value is None:
-        return None
-    try:
-        si = units.parse(value, kind, default_unit)
-        number, unit = units.split(value, default_unit)
-    except units.UnitError as exc:
-        raise InputError("", option, str(exc)) from None
-    if not math.isfinite(si):
-        raise InputError("", option, f"must be a finite length (got {value!r})")
-    if plausible is not None and not plausible.low <= si <= plausible.high:
-        from ..limits import READINGS, implausible_length
-        raise InputError("", option, implausible_length(number, unit, plausible, readings or READINGS, prefer, first))
-    return si
-
-
-def balance_point(value: str | None, option: str, rocket, fore: float = 0.1):
-    """A measured CG (or a pivot, ``fore`` = 0) from the nose tip: plausible only inside the rocket, aft of
-    ``fore`` of its length (no rocket balances on its nose tip); the hint prefers a reading near 60 %."""
-    from ..limits import Range, implausible_length
-    length = f"{units.to(rocket.length, rocket.length_unit):.4g} {rocket.length_unit}"
-    inside = Range(fore * rocket.length, rocket.length, "m", f"a point inside this {length} rocket")
-    read_as = rocket.mesh.units_read_as if rocket.mesh is not None else None
-    point = parse_length(value, option, rocket.length_unit)
-    if read_as and point is not None and not inside.low <= point <= inside.high:
-        # The mesh's unit (given or declared) is questioned: a point that fits another reading of the rocket
-        # ("62 cm" for "62 mm" on a millimetre rocket read in cm) would lead further from the unit's fault.
-        number, unit = units.split(value, rocket.length_unit)
-        shown = rocket.length / units.LENGTH[rocket.length_unit] * units.LENGTH[read_as]
-        raise InputError("", option, f"{implausible_length(number, unit, inside, readings=())}; but the rocket's "
-                                     f"size reads as {read_as} ({shown:.3g} m), not {rocket.length_unit}: check the "
-                                     f"units (--units {read_as}) first")
-    return parse_length(value, option, rocket.length_unit, inside, prefer=0.6 * rocket.length)
 
 
 def parse_speed(text: str, option: str, range_name: str, length_unit: str | None = None) -> float:
@@ -237,19 +194,22 @@ def input_options(f):
     """The mesh and OpenRocket options of ``windtunnel analyze``, so every input works here too."""
     opts = [
         click.option("--units", type=MeshUnit(), help="Mesh: the file's length unit (\"inches\", \"feet\" too)."),
-        click.option("--axis", type=click.Choice(["x", "y", "z"]), help="Mesh: the rocket's long axis."),
-        click.option("--nose", type=click.Choice(["+", "-"]), help="Mesh: the nose is at the + or − end of the axis."),
+        click.option("--axis", type=click.Choice(list(CHOICES["axis"])), help="Mesh: the rocket's long axis."),
+        click.option("--nose", type=click.Choice(list(CHOICES["nose"])),
+                     help="Mesh: the nose is at the + or − end of the axis."),
         click.option("--material", help="Mesh: one material for the whole solid (from the built-in table)."),
         click.option("--density", help='Mesh: solid density, kg/m³, or with its unit ("1.24 g/cm3", "0.045 lb/in3").'),
         click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm" (a bare number '
                      'is in mm).'),
-        click.option("--infill", type=Percent(0, 100), help='Mesh, 3D print: infill percentage, e.g. "20%" or 20.'),
+        click.option("--infill", type=Percent(**SPANS["infill"].click),
+                     help='Mesh, 3D print: infill percentage, e.g. "20%" or 20.'),
         click.option("--mass", "mass_text",
                      help='Mesh: the weighed mass of what the mesh shows, e.g. "85 g" (a bare number is in grams; '
                           '--with parts are added).'),
         click.option("--with", "extras", type=click.Path(dir_okay=False, exists=True),
                      help="Mesh: a TOML file with [[mass]] and [motor] tables for parts the mesh lacks."),
-        click.option("--stage", type=click.IntRange(min=1), help="OpenRocket: analyse from this stage up."),
+        click.option("--stage", type=click.IntRange(**SPANS["stage"].click),
+                     help="OpenRocket: analyse from this stage up."),
         click.option("--config", "config", metavar="NAME|N", help="OpenRocket: the motor configuration, by its "
                      "number from 1 or its name [default: the file's default]."),
     ]
@@ -526,7 +486,7 @@ def _say_others_left_out(path, refusals) -> None:
 
 def paper_option(help: str):
     """``--paper``: A4 or US Letter, in any case ("A4" as "a4"), as the page layouts name them (report_layout)."""
-    return click.option("--paper", type=click.Choice(["a4", "letter"], case_sensitive=False), default="a4",
+    return click.option("--paper", type=click.Choice(list(CHOICES["paper"]), case_sensitive=False), default="a4",
                         show_default=True, help=help)
 
 

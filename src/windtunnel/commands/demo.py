@@ -6,8 +6,10 @@ import math
 
 import click
 
+from ..option_rules import SPANS
+from ..typed_lengths import balance_point
 from ..units import split as split_unit
-from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options,
+from .common import (AngleNotRadians, Finite, as_it_is, check_outputs, input_files, input_options,
                      load_input, mach_option, needs_a_body, parse_speed, refused)
 from .pivot import coefficient_options, coefficients_from
 
@@ -19,15 +21,15 @@ from .pivot import coefficient_options, coefficients_from
 @click.option("--pivot", "pivots", multiple=True, metavar="X",
               help='A pivot position from the nose tip, e.g. "180 mm" (repeat for more tunnels) '
                    "[default: the memo's three: ahead of both CPs, at the low-α CP, behind both].")
-@click.option("--from", "start", type=AngleNotRadians(0.0, 90.0, min_open=True), default=15.0,
+@click.option("--from", "start", type=AngleNotRadians(**SPANS["release"].click), default=15.0,
               show_default=True, metavar="DEG", help="Displacement at release, degrees.")
 @click.option("--speed", "speed_text", metavar="SPEED", default="10 m/s", show_default=True,
               help='Airspeed, e.g. "10 m/s", "20 mph", "36 km/h" (a bare number is m/s; 0.1–100 m/s).')
-@click.option("--duration", type=Finite(min=0, min_open=True, max=120), default=8.0, show_default=True,
+@click.option("--duration", type=Finite(**SPANS["demo_duration"].click), default=8.0, show_default=True,
               help="Length of the animation, s.")
-@click.option("--fps", type=Finite(min=1, max=60), default=15.0, show_default=True,
+@click.option("--fps", type=Finite(**SPANS["demo_fps"].click), default=15.0, show_default=True,
               help="Frames per second.")
-@click.option("--dpi", type=click.IntRange(min=30, max=300), default=100, show_default=True,
+@click.option("--dpi", type=click.IntRange(**SPANS["demo_dpi"].click), default=100, show_default=True,
               help="Resolution (three tunnels at 100 dpi are 1280 × 580 pixels, text 19 px high).")
 @click.option("--free-flight", is_flag=True,
               help="Add a fourth tunnel with the pivot at the CG: how the rocket turns in free flight.")

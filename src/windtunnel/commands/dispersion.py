@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from ..errors import InputError
+from ..option_rules import SPANS
 from . import analyze as analyze_command
 from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, load_input,
                      refused, to_json, write_table)
@@ -36,7 +37,7 @@ NORMAL = "normal, the ± as 1σ"
                    'the rail the other way) [default: the design\'s [launch] rail_angle, else 0].')
 @click.option("--impulse", "impulse_text", metavar="±PCT",
               help=f'Motor total impulse (thrust curve and propellant, burn time kept), e.g. "±3%" ({NORMAL}).')
-@click.option("--seed", type=click.IntRange(min=0), default=1, show_default=True,
+@click.option("--seed", type=click.IntRange(**SPANS["seed"].click), default=1, show_default=True,
               help="Sample i draws from a stream of this seed and i alone: the same seed, the same flights.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), metavar="FILE.csv|.json",
               help="Write the samples (inputs and results) as CSV, or as JSON with the summary.")

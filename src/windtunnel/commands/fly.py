@@ -10,9 +10,11 @@ from click.core import ParameterSource
 
 from .. import limits, units
 from ..errors import InputError, printable
+from ..option_rules import CHOICES, SPANS
+from ..typed_lengths import balance_point, parse_length
 from .common import (Seconds, Tilt, as_it_is, check_outputs, check_plot_format, input_files, input_options,
-                     load_input, needs_a_body, parse_length, parse_speed, refused, resolve_design, said_weighed,
-                     stage_drag_coefficients, to_json, balance_point)
+                     load_input, needs_a_body, parse_speed, refused, resolve_design, said_weighed,
+                     stage_drag_coefficients, to_json)
 
 
 def rail_length(text: str | None, default_unit: str = "m", rocket_length: float | None = None) -> float:
@@ -147,7 +149,8 @@ def day_options(command):
                           "standard anemometer]."),
         click.option("--turbulence", "turbulence_text", metavar="PCT",
                      help='Gust intensity σ/U, e.g. "10%" [default: the design\'s [launch] turbulence, else none].'),
-        click.option("--seed", type=click.IntRange(min=0), help="Seed of the gusts: the same seed, the same flight "
+        click.option("--seed", type=click.IntRange(**SPANS["seed"].click),
+                     help="Seed of the gusts: the same seed, the same flight "
                      "[default: the design's [launch] seed, else 1]."),
     ]
     for option in reversed(options):
@@ -346,7 +349,7 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
 @click.option("--delay", type=DelayOrPlugged(*limits.RANGES["delay"].bounds), metavar="S",
               help='Ejection delay after burnout, e.g. "5 s" (a bare number is in seconds), or P: plugged, no charge '
                    "(a reload's plugged forward closure) [default: the design's, else the motor's best].")
-@click.option("--eject", type=click.Choice(["delay", "apogee", "none"]),
+@click.option("--eject", type=click.Choice(list(CHOICES["eject"])),
               help="When the recovery deploys: the motor's delay charge, at apogee (plugged motor with "
                    "electronic deployment), or never [default: the recovery's own deployment event "
                    "(OpenRocket's, or deploy = \"apogee\" in [recovery]), else the delay].")
@@ -371,10 +374,10 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
 @click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil", "wedge"]),
               help="Fin edge profile (leading- and trailing-edge drag; wedge: sharp edges, a thin wing's wave drag "
               "past Mach 1) [default: the design's, else rounded].")
-@click.option("--method", type=click.Choice(["rigid", "point", "memo"]), default="rigid", show_default=True,
+@click.option("--method", type=click.Choice(list(CHOICES["method"])), default="rigid", show_default=True,
               help="rigid: pitch and yaw in the wind; point: a point mass whose nose follows its path, in "
                    "still air; memo: the memo's fixed-step recipe (eqs. 29–35).")
-@click.option("--dt", type=Seconds(1e-4, 0.1), default=0.005, show_default=True,
+@click.option("--dt", type=Seconds(**SPANS["flight_dt"].click), default=0.005, show_default=True,
               help="Time step of --method memo, s.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False), metavar="FILE.png",

@@ -29,7 +29,7 @@ def command(words, diameter_text, as_json):
     from ..inputs import motor_file, motors
     from ..inputs.delays import delays_text, unlisted
     from ..inputs.motor_catalogue import ARCHIVE, CURVE_FROM
-    from .common import parse_length
+    from ..typed_lengths import parse_length
 
     query = " ".join(words)   # unquoted as typed: motors Estes C6
     diameter = parse_length(diameter_text, "--diameter", "mm")

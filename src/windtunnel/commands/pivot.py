@@ -7,8 +7,10 @@ import math
 import click
 
 from .. import limits
+from ..option_rules import SPANS
+from ..typed_lengths import balance_point
 from . import analyze as analyze_command
-from .common import (AngleNotRadians, Finite, as_it_is, balance_point, check_outputs, input_files, input_options,
+from .common import (AngleNotRadians, Finite, as_it_is, check_outputs, input_files, input_options,
                      load_input, mach_option, needs_a_body, radians_as_degrees, to_json)
 
 
@@ -165,11 +167,11 @@ def document(exp, env, notes=()) -> dict:
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
 @click.option("--alpha", "alpha_text", default="0:90:1", show_default=True, metavar="0:STOP:STEP",
               help="Angles of attack to sweep, degrees, from 0 (the released state each pivot starts from).")
-@click.option("--pivots", type=click.IntRange(min=2, max=100000), default=200, show_default=True,
+@click.option("--pivots", type=click.IntRange(**SPANS["pivots"].click), default=200, show_default=True,
               help="Number of pivot positions from the nose tip to the tail.")
-@click.option("--low", "low", type=AngleNotRadians(0.0, 90.0, min_open=True), default=15.0, show_default=True,
+@click.option("--low", "low", type=AngleNotRadians(**SPANS["release"].click), default=15.0, show_default=True,
               metavar="DEG", help="Displacement for the low-α CP reading (the memo's ~15°).")
-@click.option("--high", "high", type=AngleNotRadians(0.0, 90.0, min_open=True), default=90.0, show_default=True,
+@click.option("--high", "high", type=AngleNotRadians(**SPANS["release"].click), default=90.0, show_default=True,
               metavar="DEG", help="Displacement for the high-α CP reading (the memo's ~90°).")
 @mach_option(0.3, "Mach number for the fin lift slope and CP (0–3).")
 @click.option("--cg", "cg_text", metavar="X", help='Measured balance point from the nose tip, e.g. "221 mm" '

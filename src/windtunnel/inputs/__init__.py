@@ -69,18 +69,19 @@ LOAD_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill"
 
 
 def _held(options: dict, file: str) -> None:
-    """``load``'s options held as the commands' input options hold them (their click types: --units' lengths,
-    --axis' and --nose's choices, --infill's 0–100, --stage from 1), in the options' names: a ``units="furlong"``
-    failed with a KeyError, a misspelt option with a TypeError."""
+    """``load``'s options held as the commands' input options hold them (by their rules, option_rules: --units'
+    lengths, --axis' and --nose's choices, --infill's 0–100, --stage from 1), in the options' names: a
+    ``units="furlong"`` failed with a KeyError, a misspelt option with a TypeError."""
     given = {k: v for k, v in options.items() if v is not None}
     if not given:
         return
     from ..api_args import option, unknown
     try:
         unknown(given, LOAD_OPTIONS, "load")
-        for name in ("units", "axis", "nose", "infill", "stage"):
+        for name, rule in (("units", "length_unit"), ("axis", "axis"), ("nose", "nose"), ("infill", "infill"),
+                           ("stage", "stage")):
             if name in given:
-                options[name] = option("analyze", name, given[name], f"--{name}")
+                options[name] = option(rule, given[name], f"--{name}")
     except InputError as exc:   # (the file named, as the readers' own refusals name it)
         raise InputError(file, exc.field, exc.message) from None
 
