@@ -320,8 +320,8 @@ def assess(design, launch=None, cg: float | None = None, mach: float = 0.3, min_
 def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = False, speed: float = 10.0,
          duration: float = 8.0, fps: float = 15.0, dpi: int = 100, mach: float = 0.03):
     """Animate the memo's three pivot tunnels (fig. 9-16) into a GIF or MP4; returns the ``Demo``
-    (frames, outcomes, final angles; ``to_dict()``). ``start_deg``: the release angle in degrees (as --from),
-    ``speed`` m/s.
+    (frames, outcomes, final angles; ``to_dict()``). ``start_deg``: the release angle in degrees, or with its unit
+    ("0.5 deg"; as --from, a bare fraction up to π/2, read as radians, refused), ``speed`` m/s.
 
         >>> import windtunnel
         >>> windtunnel.demo("examples/alpha.toml", "pivot.gif").outcomes

@@ -1,8 +1,9 @@
 """The Python API's arguments held to what their commands' options take, by the rules both read: a CG by ``--cg``'s
-(``typed_lengths.balance_point``), a number or a choice by its option's rule (``option_rules``: ``demo --fps``'s range
-is ``windtunnel.demo(fps=…)``'s), a physical quantity by its range (``limits.RANGES``). None of it is the command line's
-(click's): the API's checks and the commands' stand on the same data. A string for a number is refused, not read (the
-API is in SI; "5" is no delay), as a bool is; each refusal is one ``InputError`` naming the argument."""
+(``typed_lengths.balance_point``), a number or a choice by its option's rule (``option_rules``: ``demo --fps``'s
+range is ``windtunnel.demo(fps=…)``'s), a physical quantity by its range (``limits.RANGES``). None of it is the
+command line's (click's): the API's checks and the commands' stand on the same data. A string for a number is
+refused, not read (the API is in SI; "5" is no delay), as a bool is; each refusal is one ``InputError`` naming the
+argument."""
 from __future__ import annotations
 
 import math

@@ -61,8 +61,8 @@ def experiment(e) -> str:
     s = e.sweep
     readings = ", ".join(f"{_m(r.cp)} at {math.degrees(r.displacement):g}°" for r in e.readings)
     return (f"<Experiment {e.rocket.name!r}: CP reading {readings}; Barrowman CP {_m(e.barrowman_cp)}, CG "
-            f"{_m(e.cg)}; {len(s.pivots)} pivots × α {math.degrees(s.alpha[0]):g}–{math.degrees(s.alpha[-1]):.4g}° "
-            f"({len(s.alpha)} angles), {_n(len(e.ranges), 'range')} of pivots {MORE}>")
+            f"{_m(e.cg)}; {len(s.pivots)} pivots × α {math.degrees(s.alpha[0]):g}–"
+            f"{math.degrees(s.alpha[-1]):.4g}° ({len(s.alpha)} angles), {_n(len(e.ranges), 'range')} of pivots {MORE}>")
 
 
 @_safe
