@@ -25,7 +25,8 @@ def test_a_fin_of_no_thickness_built_in_code_is_refused_a_meshs_is_read():
     mesh = windtunnel.load(ROOT / "meshes" / "alpha.stl", material="PLA")
     assert mesh.mesh is not None and mesh.fins[0].thickness > 0
     unmeasured = replace(mesh, fins=tuple(replace(f, thickness=0.0) for f in mesh.fins))
-    assert windtunnel.analyze(unmeasured).verdict == windtunnel.analyze(mesh).verdict
+    read, as_loaded = windtunnel.analyze(unmeasured), windtunnel.analyze(mesh)   # read, not refused
+    assert read.verdict == as_loaded.verdict and read.aero.cp == pytest.approx(as_loaded.aero.cp)
 
 
 def test_atmosphere_takes_a_ground_temperature_with_its_unit():
