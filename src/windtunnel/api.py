@@ -9,6 +9,8 @@ ValueError (the one rule of ``refusals``: a flight with no motor, of a mass or a
 from __future__ import annotations
 
 import math
+import re
+from numbers import Real
 from pathlib import Path
 
 
@@ -31,7 +33,9 @@ def load(path, **options):
     """``windtunnel.load``: a design file (.toml), a mesh (.stl, …) or an OpenRocket file (.ork) read into a
     ``Rocket`` (``inputs.load``; ``options`` the mesh reader's: units, axis, nose, material, density, …), refused
     as every command refuses it: a length no rocket has (a mesh read in the wrong unit) or heavier than its outline
-    full of steel (``plausibility.refuse_implausible``).
+    full of steel (``plausibility.refuse_implausible``). A mesh's ``mass`` and ``wall`` take their unit, ``"45 g"``,
+    ``"0.8 mm"``; a bare number is read as --mass and --wall read it, in g and mm, not SI (kept for the calls
+    written so; write the unit), and one no rocket or print has is refused naming both readings.
 
         >>> import windtunnel
         >>> round(windtunnel.load("meshes/alpha.stl", material="PLA").length, 3)   # m
@@ -52,13 +56,38 @@ def load(path, **options):
     except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
         missing = exc.field == "" and options.get("extras") is not None and exc.file == str(options["extras"])
         field = "extras" if missing else _ARGUMENTS.get(exc.field, exc.field)
-        raise InputError(exc.file, field, exc.message) from None
-    refuse_implausible(rocket, str(path), "units" in options)
+        raise InputError(exc.file, field, _as_arguments(exc.message) + _bare_reading(field, options)) from None
+    try:
+        refuse_implausible(rocket, str(path), "units" in options)
+    except InputError as exc:
+        raise InputError(exc.file, _ARGUMENTS.get(exc.field, exc.field), _as_arguments(exc.message)) from None
     return rocket
 
 
 _ARGUMENTS = {"--with": "extras", "--motor": "motors", **{f"--{name}": name for name in (
     "units", "axis", "nose", "material", "density", "wall", "infill", "mass", "stage", "config")}}
+# a refusal's hint as the command's option ('--mass "45 g"', "--units cm"), said as load's argument ('mass="45 g"')
+_HINT = re.compile(r'(--with|--motor|--[a-z]+)(?: ("[^"]*")| (mm|cm|in|ft|m)\b)')
+
+
+def _as_arguments(message: str) -> str:
+    def said(hint) -> str:
+        name = _ARGUMENTS.get(hint.group(1))
+        if name is None:
+            return hint.group(0)
+        return f'{name}={hint.group(2) or chr(34) + hint.group(3) + chr(34)}'
+    return _HINT.sub(said, message)
+
+
+def _bare_reading(field: str, options: dict) -> str:
+    """Where a bare ``mass`` or ``wall`` is refused, both its readings: load takes them as --mass and --wall do, in g
+    and mm (so a call written so keeps its meaning), where the rest of the API is SI (kg, m)."""
+    value = options.get(field)
+    if field not in ("mass", "wall") or isinstance(value, bool) or not isinstance(value, Real):
+        return ""
+    unit, si, said = ("g", "kg", "grams") if field == "mass" else ("mm", "m", "mm")
+    return (f" (a bare {field} is read in {said}, as --{field} reads it, where the rest of the API is SI: write its "
+            f'unit, {field}="{value:g} {si}" or {field}="{value:g} {unit}")')
 
 
 def _path(value, field: str, what: str) -> None:
@@ -116,13 +145,15 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
 
 
 @_named_options
-def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None):
+def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None,
+          alpha_deg=None):
     """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads (the ``windtunnel.pivot``
-    module's call): ``alpha`` in radians, ``displacements`` in degrees; ``run`` holds each argument."""
+    module's call): ``alpha`` in radians or ``alpha_deg`` in degrees, ``displacements`` in degrees or each with its
+    unit ("0.5 deg"); ``run`` holds each argument."""
     from .model import Rocket
     from .pivot import run
     return run(design if isinstance(design, Rocket) else _rocket(design), alpha, pivots, displacements, mach,
-               coefficients)
+               coefficients, alpha_deg)
 
 
 def fly(design, launch=None, method: str = "rigid", **options):
@@ -195,7 +226,7 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     from .present import report as report_mod
 
     from .api_args import option
-    paper = option("report", "paper", paper, "paper")
+    paper = option("paper", paper, "paper")
     report_mod.check_names(path, png, fields=("path", "png"))
     rocket = design.rocket if isinstance(design, Analysis) else None
     for target, field in ((path, "path"), (png, "png")):
@@ -289,8 +320,8 @@ def assess(design, launch=None, cg: float | None = None, mach: float = 0.3, min_
 def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = False, speed: float = 10.0,
          duration: float = 8.0, fps: float = 15.0, dpi: int = 100, mach: float = 0.03):
     """Animate the memo's three pivot tunnels (fig. 9-16) into a GIF or MP4; returns the ``Demo``
-    (frames, outcomes, final angles; ``to_dict()``). ``start_deg``: the release angle in degrees (as --from),
-    ``speed`` m/s.
+    (frames, outcomes, final angles; ``to_dict()``). ``start_deg``: the release angle in degrees, or with its unit
+    ("0.5 deg"; as --from, a bare fraction up to π/2, read as radians, refused), ``speed`` m/s.
 
         >>> import windtunnel
         >>> windtunnel.demo("examples/alpha.toml", "pivot.gif").outcomes
@@ -301,11 +332,12 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
     from .refusals import no_body, no_swing, refuse
 
     from . import limits
-    from .api_args import flag, option, real
+    from .api_args import flag, option, real, release
     from .api_launch import number
-    start_deg, duration, fps, dpi = (option("demo", name, value, field) for name, value, field in (
-        ("start", start_deg, "start_deg"), ("duration", duration, "duration"),
-        ("fps", fps, "fps"), ("dpi", dpi, "dpi")))   # as demo's --from, --duration, --fps, --dpi
+    start_deg = release(start_deg, "start_deg")   # as demo's --from: degrees, or with its unit ("0.5 deg")
+    duration, fps, dpi = (option(name, value, field) for name, value, field in (
+        ("demo_duration", duration, "duration"), ("demo_fps", fps, "fps"),
+        ("demo_dpi", dpi, "dpi")))   # as demo's --duration, --fps, --dpi
     speed = limits.check("tunnel_speed", real(speed, "speed", "a number in m/s"), "", "speed")   # as --speed's m/s
     free_flight, mach = flag(free_flight, "free_flight"), number(mach, "mach", "mach")
     rocket = _rocket(design)
@@ -334,7 +366,7 @@ def worksheet(design, path="worksheet.pdf", paper: str = "a4"):
     from .refusals import no_body, refuse
 
     from .api_args import option
-    paper = option("worksheet", "paper", paper, "paper")
+    paper = option("paper", paper, "paper")
     if not str(path).lower().endswith(".pdf"):   # as worksheet's -o: a PDF named "sheet.png" opens as nothing
         from .errors import InputError
         raise InputError(str(path), "path", "the worksheet is written as .pdf")
@@ -355,7 +387,7 @@ def export(design, path, unit: str = "mm") -> Path:
     """
     from .api_args import option
     from .model import Rocket
-    unit = option("export", "unit", unit, "unit")   # as export's --units
+    unit = option("length_unit", unit, "unit")   # as export's --units
     rocket = _rocket(design)
     out = Path(path)
     if out.suffix.lower() in (".toml", ".stl", ".obj", ".ply"):

@@ -1,7 +1,9 @@
-"""The Python API's arguments held to what their commands' options take, by the commands' own checks: a CG by
-``--cg``'s (``commands.common.balance_point``), a number or a choice by its option's click type (``demo --fps``'s
-range is ``windtunnel.demo(fps=…)``'s). A string for a number is refused, not read (the API is in SI; "5" is no
-delay), as a bool is; each refusal is one ``InputError`` naming the argument."""
+"""The Python API's arguments held to what their commands' options take, by the rules both read: a CG by ``--cg``'s
+(``typed_lengths.balance_point``), a number or a choice by its option's rule (``option_rules``: ``demo --fps``'s
+range is ``windtunnel.demo(fps=…)``'s), a physical quantity by its range (``limits.RANGES``). None of it is the
+command line's (click's): the API's checks and the commands' stand on the same data. A string for a number is
+refused, not read (the API is in SI; "5" is no delay), as a bool is; each refusal is one ``InputError`` naming the
+argument."""
 from __future__ import annotations
 
 import math
@@ -13,7 +15,7 @@ from .errors import InputError
 def balance(value, rocket, field: str = "cg", fore: float = 0.1) -> float:
     """A measured balance point (m from the nose tip) as ``--cg`` takes one of ``rocket``: a point inside it, aft of
     ``fore`` of its length (0.5 m on a 0.27 m rocket was judged unstable at −11.5 cal), in --cg's words."""
-    from .commands.common import balance_point
+    from .typed_lengths import balance_point
     value = real(value, field, "a length in metres from the nose tip")
     if not math.isfinite(value):
         raise InputError("", field, f"must be a finite number (got {value!r})")
@@ -32,27 +34,41 @@ def real(value, field: str, what: str = "a number in SI units"):
     return value
 
 
-def option(command: str, name: str, value, field: str):
-    """``value`` as ``windtunnel COMMAND``'s option ``name`` (its click parameter) takes it, by that option's own type
-    (its range, finite, its choices), else an ``InputError`` naming ``field``: one rule for the command and its
+def option(name: str, value, field: str):
+    """``value`` as the option ``name`` takes it, by its rule: one of its choices (``option_rules.CHOICES``), a number
+    in its span (``option_rules.SPANS``: the range, whole numbers for a count), else a quantity in ``limits.RANGES``
+    (``mach``, as --mach holds it); else an ``InputError`` naming ``field``. One rule for a command and its
     function."""
-    import click
-    from importlib import import_module
-    params = import_module(f"windtunnel.commands.{command}").command.params
-    param = next(p for p in params if p.name == name)
-    kind = param.type
-    if isinstance(kind, click.Choice):
-        if not isinstance(value, str):
-            raise InputError("", field, f"expected one of {', '.join(kind.choices)}, got {value!r}"[:200])
-    elif isinstance(kind, click.types._NumberRangeBase):
-        whole = isinstance(kind, click.IntRange)
-        real(value, field, "a whole number" if whole else "a number")
-        if whole and not isinstance(value, Integral):   # (click's int() would cut 99.7 to 99)
-            raise InputError("", field, f"expected a whole number, got {value!r}")
+    from .option_rules import CHOICES, SPANS, choice
+    if name in CHOICES:
+        return choice(name, value, field)
+    if name in SPANS:
+        return SPANS[name].check(value, field)
+    from . import limits
+    return limits.check(name, real(value, field, f"a number ({limits.RANGES[name].what})"), "", field)
+
+
+def ground_temperature(value, field: str, offset: float = 0.0) -> float:
+    """A launch site's ground temperature in K from ``value`` written with its unit ("30 C", "86 F", "303 K"), as
+    --temperature reads it (``limits.temperature_c``); a bare number is refused naming the readings that are a
+    launch day's (30 is 30 °C or 30 °F, never the 30 K SI would read), as is one beside a ``temperature_offset``."""
+    from . import limits
+    if offset != 0.0:
+        raise InputError("", field, "give the temperature or the temperature_offset, not both")
+    if isinstance(value, bool) or not isinstance(value, (str, Real)):
+        raise InputError("", field, f"expected a temperature with its unit, such as \"30 C\", got {value!r}"[:200])
+    from .units import UnitError, split
     try:
-        return kind.convert(value, param, None)
-    except click.BadParameter as exc:
-        raise InputError("", field, exc.message) from None
+        number, unit = (value, "") if isinstance(value, Real) else split(value, "")
+    except UnitError:
+        number, unit = None, "?"   # (temperature_c says what it is not)
+    if not unit:
+        site = limits.RANGES["site_temperature"]
+        readings = [f'"{number:g} {u}" ({c:.0f} °C)' for u in ("C", "F", "K")
+                    if site.low <= (c := limits.TEMPERATURE_UNITS[u.lower()](number)) <= site.high]
+        said = f"give {' or '.join(readings)}" if readings else "no reading of it (°C, °F or K) is a launch day's"
+        raise InputError("", field, f"a bare {number:g} has no unit: {said}")
+    return limits.temperature_c(value, "", field) + 273.15
 
 
 def flag(value, field: str) -> bool:
@@ -77,6 +93,7 @@ def unknown(options: dict, known, function: str) -> None:
 
 
 FLY_OPTIONS = ("drag", "eject", "delay", "dt", "rtol", "launch_cg")   # windtunnel.fly's (flight.trajectory.fly's)
+OPTION_RULES = {"dt": "flight_dt"}   # an argument's rule where it is named otherwise (option_rules, limits)
 
 
 def fly_options(rocket, method, options: dict) -> tuple[str, dict]:
@@ -85,11 +102,11 @@ def fly_options(rocket, method, options: dict) -> tuple[str, dict]:
     the memo's method, the drag a drag model, ``launch_cg`` as --cg's point inside the rocket."""
     from .flight.drag import ConstantDrag, DragModel
     unknown(options, FLY_OPTIONS, "fly")
-    method = option("fly", "method", method, "method")
+    method = option("method", method, "method")
     checked = dict(options)
     for name in ("eject", "delay", "dt"):
         if options.get(name) is not None:
-            checked[name] = option("fly", name, options[name], name)
+            checked[name] = option(OPTION_RULES.get(name, name), options[name], name)
     if "dt" in options and method != "memo":   # as --dt without --method memo: a step no flight takes
         raise InputError("", "dt", f"is the time step of method='memo's fixed-step recipe; the {method} method "
                                    "chooses its own steps: give method='memo', or leave dt out")
@@ -135,8 +152,8 @@ def thresholds(value):
     the other), its ``unstable`` band a number at most its ``stable``."""
     from .stability import Thresholds
     instance(value, Thresholds, "thresholds", "windtunnel.stability.Thresholds")
-    stable = option("analyze", "min_margin", value.stable, "thresholds.stable")
-    over = option("analyze", "max_margin", value.overstable, "thresholds.overstable")
+    stable = option("min_margin", value.stable, "thresholds.stable")
+    over = option("max_margin", value.overstable, "thresholds.overstable")
     low = real(value.unstable, "thresholds.unstable")
     if not math.isfinite(low) or low > stable:
         raise InputError("", "thresholds.unstable", f"must be a finite number of calibers at most "
@@ -153,22 +170,31 @@ def coefficients(value):
     if value is None:
         return None
     instance(value, Coefficients, "coefficients", "windtunnel.aero.alpha.Coefficients")
-    for name in ("cdc", "eta", "fin_cn90"):
+    for name, rule in (("cdc", "crossflow_cd"), ("eta", "crossflow_eta"), ("fin_cn90", "fin_cn90")):
         if getattr(value, name) is not None:
-            option("pivot", name, getattr(value, name), f"coefficients.{name}")
+            option(rule, getattr(value, name), f"coefficients.{name}")
     if value.roll is not None and not math.isfinite(real(value.roll, "coefficients.roll", "radians")):
         raise InputError("", "coefficients.roll", f"must be a finite number of radians (got {value.roll!r})")
     return value
 
 
-def pivot_grid(rocket, alpha, pivots, displacements):
+def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_deg=None):
     """(``alpha``, ``pivots``, ``displacements``) of ``windtunnel.pivot`` as the pivot command holds --alpha (from 0
-    to at most 90°, rising; here radians), --pivots (2–100,000, or positions inside the rocket, as demo's --pivot),
-    --low and --high (over 0 to 90°), and the map's cells (pivots × angles) to its memory limit."""
+    to at most 90°, rising; ``alpha`` in radians, or ``alpha_deg`` in degrees, as a Launch's angle and angle_deg),
+    --pivots (2–100,000, or positions inside the rocket, as demo's --pivot), --low and --high (over 0 to 90°:
+    degrees, or an angle with its unit, "0.5 deg"), and the map's cells (pivots × angles, ``default_angles`` with no
+    grid) to its memory limit."""
     import numpy as np
 
     from . import limits
-    if alpha is not None:
+    if alpha_deg is not None:
+        if alpha is not None:
+            raise InputError("", "alpha_deg", "give the α grid once: alpha in radians or alpha_deg in degrees")
+        alpha = np.radians(_numbers(alpha_deg, "alpha_deg", "angles of attack in degrees"))
+        if alpha.size < 2 or alpha[0] != 0 or np.any(np.diff(alpha) <= 0) or alpha[-1] > math.pi / 2 + 1e-12:
+            raise InputError("", "alpha_deg", "the α grid rises from 0 (the released state each pivot starts from) "
+                                              "to at most 90°, as --alpha 0:STOP:STEP")
+    elif alpha is not None:
         alpha = _numbers(alpha, "alpha", "angles of attack in radians")
         limits.check_count("alpha_angles", alpha.size, "", "alpha")
         degrees = np.degrees(alpha)
@@ -178,11 +204,14 @@ def pivot_grid(rocket, alpha, pivots, displacements):
                 degrees[-1] > limits.RANGES["alpha"].high:   # (one angle was pivot.sweep's raw ValueError)
             said = values_said(alpha[:6]).rstrip("]") + (", …]" if alpha.size > 6 else "]")
             reads = (f"; {said} reads as degrees ({alpha[0]:g}–{alpha[-1]:g}°, as radians {degrees[0]:.4g}–"
-                     f"{degrees[-1]:.4g}°): give numpy.radians(alpha)" if whole or alpha[-1] > math.pi / 2 else "")
+                     f"{degrees[-1]:.4g}°): give alpha_deg={said}" if whole or alpha[-1] > math.pi / 2 else "")
             raise InputError("", "alpha", "the α grid rises from 0 (the released state each pivot starts from) to "
-                                          f"at most π/2 rad (90°), as --alpha 0:STOP:STEP; alpha is in radians{reads}")
+                                          f"at most π/2 rad (90°), as --alpha 0:STOP:STEP; alpha is in radians (in "
+                                          f"degrees: alpha_deg){reads}")
+    if alpha is not None:
+        limits.check_count("alpha_angles", alpha.size, "", "alpha_deg" if alpha_deg is not None else "alpha")
     if isinstance(pivots, Integral) and not isinstance(pivots, bool):
-        pivots = option("pivot", "pivots", pivots, "pivots")
+        pivots = option("pivots", pivots, "pivots")
         count = pivots
     else:
         positions = _numbers(pivots, "pivots", "a count or positions in metres from the nose tip")
@@ -192,22 +221,41 @@ def pivot_grid(rocket, alpha, pivots, displacements):
             raise InputError("", "pivots", f"expected two or more positions rising from the nose tip aft, got "
                                            f"{values_said(positions)}"[:200])
         count = pivots.size
-    from .pivot import alpha_grid
-    angles = (alpha_grid() if alpha is None else alpha).size   # (run's default grid, 0–90° by 1°)
+    angles = default_angles if alpha is None else alpha.size
     limits.check_count("pivot_cells", count * angles, "", "pivots × alpha angles")
     if isinstance(displacements, (str, bytes)) or not hasattr(displacements, "__iter__"):
         raise InputError("", "displacements", f"expected angles in degrees, such as (15, 90), got "
                                               f"{displacements!r}"[:200])
-    displacements = tuple(option("pivot", "low", d, f"displacements[{i}]") for i, d in enumerate(displacements))
+    displacements = tuple(release(d, f"displacements[{i}]") for i, d in enumerate(displacements))
     if not displacements:
         raise InputError("", "displacements", "expected at least one angle in degrees, such as (15, 90)")
-    from .units import bare_radians
-    for i, d in enumerate(displacements):   # (--low's warning, refused here: the API has no stderr to say it on)
-        if bare_radians(d, math.pi / 2):
-            raise InputError("", f"displacements[{i}]", f"{d:g} reads as radians ({d:g} rad = {math.degrees(d):.4g}°; "
-                                                        f"no pivot is released by a fraction of a degree or two), but "
-                                                        f"displacements are in degrees: give {math.degrees(d):.3g}")
     return alpha, pivots, displacements
+
+
+def release(value, field: str) -> float:
+    """A release angle in degrees as pivot's --low and --high and demo's --from take one (over 0 to 90°): a number of
+    degrees, or a string with its unit ("0.5 deg", "0.26 rad"). A bare fraction up to π/2 reads as radians
+    (``units.bare_radians``), where --low only warns: refused naming both readings (the API has no stderr)."""
+    from .units import bare_radians
+    if isinstance(value, str):
+        from .units import UnitError, parse, split
+        try:
+            number, unit = split(value, "")
+            degrees = parse(value, "angle", "deg")
+        except UnitError as exc:
+            raise InputError("", field, str(exc)) from None
+        if not unit:
+            raise InputError("", field, f"{value!r} has no unit: give a number of degrees, or its unit "
+                                        f"(\"{number:g} deg\")")
+        value = degrees
+    else:
+        value = real(value, field, "an angle in degrees, or one with its unit (\"0.5 deg\")")
+        if bare_radians(value, math.pi / 2):
+            raise InputError("", field, f"{value:g} reads as radians ({value:g} rad = {math.degrees(value):.4g}°; "
+                                        f"a release by a fraction of a degree or two is rare), but a release angle "
+                                        f"is in degrees: give {math.degrees(value):.3g} for {value:g} rad, or "
+                                        f"\"{value:g} deg\" for {value:g}°")
+    return option("release", value, field)
 
 
 def pivot_readings(exp, pivots):
@@ -248,9 +296,9 @@ def analyze_options(mach, min_margin, max_margin, wind_limit) -> dict:
     """``studies.assess.Conditions``' fields of ``assess``'s options, each as analyze's --mach, --min-margin,
     --max-margin and --wind-limit (m/s) hold it (its range, the required margin under the overstable one)."""
     from .api_launch import number
-    out = {"mach": option("analyze", "mach", mach, "mach"),
-           "min_margin": option("analyze", "min_margin", min_margin, "min_margin"),
-           "max_margin": option("analyze", "max_margin", max_margin, "max_margin")}
+    out = {"mach": option("mach", mach, "mach"),
+           "min_margin": option("min_margin", min_margin, "min_margin"),
+           "max_margin": option("max_margin", max_margin, "max_margin")}
     if out["max_margin"] <= out["min_margin"]:
         raise InputError("", "max_margin", f"must be larger than min_margin ({out['max_margin']:g} ≤ "
                                            f"{out['min_margin']:g})")
