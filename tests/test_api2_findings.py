@@ -2,6 +2,7 @@
 its unit, sub-degree pivot releases and a degree α grid, load's gram and millimetre arguments, the results' reprs."""
 from __future__ import annotations
 
+import os
 from dataclasses import replace
 
 import pytest
@@ -147,6 +148,9 @@ def test_load_mass_and_wall_take_their_unit_and_a_bare_slip_names_both_readings(
         windtunnel.load(mesh, units="cm", mass=45)
 
 
+_HERE = {**os.environ, "PYTHONPATH": str(ROOT / "src")}   # this checkout's windtunnel in the fresh Python
+
+
 def _readme_block(marker: str) -> str:
     """The README's first ```python block after ``marker``."""
     text = (ROOT / "README.md").read_text(encoding="utf-8")
@@ -161,7 +165,8 @@ def test_the_readmes_rocket_built_in_code_runs_and_is_its_design_file():
     import subprocess
     import sys
     code = _readme_block("**A rocket built in code.**")
-    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                         timeout=300, env=_HERE)
     assert run.returncode == 0, run.stderr
     assert run.stdout.strip() == "go 1.63"
     scope: dict = {}
@@ -185,7 +190,8 @@ def test_the_readmes_api_example_runs_in_a_fresh_python(tmp_path):
     import sys
     shutil.copytree(EXAMPLES, tmp_path / "examples")
     code = _readme_block("`motors` are commands only")
-    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True,
+                         timeout=600, env=_HERE)
     assert run.returncode == 0, run.stderr
     assert run.stdout.splitlines()[0].startswith("stable 1.63")
     assert {"report.pdf", "pivot.gif", "sheet.pdf", "alpha.stl"} <= {p.name for p in tmp_path.iterdir()}
@@ -200,7 +206,8 @@ def test_the_apis_argument_checks_stand_on_no_command_line_module():
     code = ("import sys, windtunnel\nrocket = windtunnel.load('examples/alpha.toml')\n"
             "windtunnel.analyze(rocket, mach=0.5); windtunnel.assess(rocket); windtunnel.pivot(rocket, pivots=50)\n"
             "print(sorted(m for m in sys.modules if m == 'click' or m.startswith('windtunnel.commands')))")
-    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                         timeout=300, env=_HERE)
     assert run.returncode == 0, run.stderr
     assert run.stdout.strip() == "[]"
     import click
