@@ -104,7 +104,8 @@ SOLID_LISTED = 4    # shells printing solid named in the note at most (the rest 
 def _print_note(w, wall_m: float, fill: float, frame: Frame, scale: float) -> str:
     """The 3D-print warning: the walls' model, and which shells print solid (thinner than two walls)."""
     two = f"{2 * wall_m * 1000:g} mm"
-    note = (f"3D print: walls of {wall_m * 1000:g} mm at the surface (area × wall, a thin-shell approximation), "
+    note = (f"3D print: walls of {wall_m * 1000:g} mm behind the surface (area × wall, centred half a wall in, "
+            "less the overlap where it curves), "
             f"each no deeper than half the part is thick behind it, and {fill * 100:g} % infill in the rest")
     if not w.solid:
         return note + (f"; {w.thin_share:.0%} of the surface is thinner than two walls ({two}) and prints solid there"
@@ -168,8 +169,9 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
         name = f"mesh print ({label} {wall_m * 1000:g} mm {fill * 100:g}%)"
         total = rho * dist.size * scale**3
         method = (f"{SOLID_METHOD} As a 3D print of {label} ({rho:g} kg/m³): walls of {wall_m * 1000:g} mm at the "
-                  "surface (the surface integrals × the wall, a thin-shell approximation), each no deeper than half "
-                  "the part is thick behind it (the run of solid along rays on three axes, times the cosine of the "
+                  "surface (the surface integrals × the wall, each slab's mass half its depth in, less the slabs' "
+                  "overlap at the edges between faces: the inner offset's to the wall squared), each no deeper than "
+                  "half the part is thick behind it (the run of solid along rays on three axes, times the cosine of the "
                   f"normal), and {fill * 100:g} % infill in the rest, ρ[(1 − f)·∫min(w, d/2) dA + f·V]: where the "
                   "part is thinner than two walls it prints solid.")
     else:

@@ -43,7 +43,7 @@ def walls(tris: np.ndarray, origin: np.ndarray, wall: float, shell: np.ndarray, 
     nearest = np.argmax(np.abs(unit), axis=1)
     skip = np.zeros(len(t), bool) if skip is None else skip
     spacing = float(np.ptp(t.reshape(-1, 3), axis=0).max()) / RAYS_ACROSS
-    points, weight, depth, owner = [], [], [], []
+    points, weight, depth, owner, owner_tri = [], [], [], [], []
     for k in range(3):
         axes = [k, (k + 1) % 3, (k + 2) % 3]
         r = shells.rays(t[:, :, axes], shell, spacing)
@@ -56,6 +56,7 @@ def walls(tris: np.ndarray, origin: np.ndarray, wall: float, shell: np.ndarray, 
         weight.append(r.cell / np.abs(unit[r.tri[read], k]))     # the surface a crossing stands for
         depth.append(d[read])
         owner.append(r.shell[read])
+        owner_tri.append(r.tri[read])
     p, a, d, s = (np.concatenate(v) for v in (points, weight, depth, owner))
     count = int(shell.max(initial=-1)) + 1
     # the crossings' share of each shell's surface is scaled to its area (the triangles' own): the grid's
@@ -75,6 +76,13 @@ def walls(tris: np.ndarray, origin: np.ndarray, wall: float, shell: np.ndarray, 
     own = _per_shell(_volume_moments(t), shell, count)
     volume = own[:, 0]
     over = (volume > 0) & (moments[:, 0] > volume)
+    # elsewhere each crossing's wall, h = min(w, d/2) deep, lies behind the surface, not on it, and is narrower
+    # than the surface where it curves: a slab's centroid h/2 inside, less the edges' overlaps (``_edge_rows``)
+    h = np.minimum(wall, 0.5 * d)
+    tri = np.concatenate(owner_tri)
+    per_area = np.divide(a * h * h, area[tri], out=np.zeros(len(a)), where=area[tri] > 0)
+    moments += _per_shell(_depth_rows(p, unit[tri], a, h) - _edge_rows(t, shell, skip)[tri] * per_area[:, None],
+                          s, count)
     moments[over] = own[over]
     total = moments.sum(axis=0)
     held = mesh_solid.Integrals(float(total[0]), total[1:4], total[4:].reshape(3, 3), np.asarray(origin, float))
@@ -83,6 +91,57 @@ def walls(tris: np.ndarray, origin: np.ndarray, wall: float, shell: np.ndarray, 
                    float(thin_area[i] / exact[i])) for i in np.flatnonzero(thin_area > SOLID_SHARE * exact))
     everything = float(exact.sum())
     return Walls(held, solid, float(thin_area.sum()) / everything if everything > 0 else 0.0)
+
+
+def _depth_rows(p: np.ndarray, n: np.ndarray, a: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """Per crossing at ``p`` (outward unit normal ``n``, area ``a``), a slab h deep behind it less the same mass at
+    ``p``: ∫₀ʰ (p − n s) ds = h p − h²/2 n, ∫₀ʰ (p − n s)(p − n s)ᵀ ds = h p pᵀ − h²/2 (p nᵀ + n pᵀ) + h³/3 n nᵀ."""
+    pn = np.einsum("ni,nj->nij", p, n)
+    second = (-0.5 * h * h)[:, None, None] * (pn + pn.transpose(0, 2, 1)) \
+        + (h ** 3 / 3.0)[:, None, None] * np.einsum("ni,nj->nij", n, n)
+    first = -0.5 * (h * h * a)[:, None] * n
+    return np.column_stack([np.zeros(len(p)), first, (second * a[:, None, None]).reshape(-1, 9)])
+
+
+EDGE_TAN_MAX = 2.0   # a convex edge's tan(θ/2) at most (θ ≈ 127°): sharper is a thin wedge, its walls its own solid
+
+
+def _edge_rows(t: np.ndarray, shell: np.ndarray, skip: np.ndarray) -> np.ndarray:
+    """Per triangle, the walls' volume its edges take away per h² of wall (and that volume's moments), as 13
+    columns: walls h deep behind two faces meeting at a convex edge of exterior angle θ overlap by h² tan(θ/2) per
+    length of edge, and leave h² θ/2 between them at a concave one (a polyhedron's inner parallel body, Steiner's
+    formula to h²; both h² θ/2 as θ → 0: ∫ h² H dA on a curved surface, H its mean curvature); each edge's share
+    lies on the edge itself, half of it given to each of its two faces."""
+    rows = np.zeros((len(t), 13))
+    corners, index = np.unique(t.reshape(-1, 3), axis=0, return_inverse=True)
+    v = index.reshape(-1, 3)
+    ends = np.concatenate([v[:, [0, 1]], v[:, [1, 2]], v[:, [2, 0]]])
+    face = np.tile(np.arange(len(t)), 3)
+    opposite = np.concatenate([v[:, 2], v[:, 0], v[:, 1]])
+    key = np.sort(ends, axis=1)
+    order = np.lexsort((key[:, 1], key[:, 0]))
+    key, face, opposite = key[order], face[order], opposite[order]
+    starts = np.flatnonzero(np.r_[True, (key[1:] != key[:-1]).any(axis=1)])
+    first = starts[np.diff(np.r_[starts, len(key)]) == 2]           # edges of exactly two faces
+    f1, f2 = face[first], face[first + 1]
+    ok = (shell[f1] == shell[f2]) & ~skip[f1] & ~skip[f2]
+    first, f1, f2 = first[ok], f1[ok], f2[ok]
+    normal = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+    unit = normal / np.maximum(np.linalg.norm(normal, axis=1), 1e-300)[:, None]
+    a, b = corners[key[first, 0]], corners[key[first, 1]]
+    cos = np.clip(np.einsum("ij,ij->i", unit[f1], unit[f2]), -1.0, 1.0)
+    theta = np.arccos(cos)
+    convex = np.einsum("ij,ij->i", unit[f1], corners[opposite[first + 1]] - a) < 0.0
+    per_length = np.where(convex, np.minimum(np.tan(0.5 * theta), EDGE_TAN_MAX), -0.5 * theta)
+    length = np.linalg.norm(b - a, axis=1)
+    m = 0.5 * per_length * length                                   # each face's half
+    ab = np.einsum("ni,nj->nij", a, b)
+    second = (np.einsum("ni,nj->nij", a, a) + np.einsum("ni,nj->nij", b, b) + 0.5 * (ab + ab.transpose(0, 2, 1)))
+    second /= 3.0                                                   # ∫ r rᵀ along the segment ab, per length
+    edge = np.column_stack([m, 0.5 * (a + b) * m[:, None], (second * m[:, None, None]).reshape(-1, 9)])
+    for f in (f1, f2):
+        np.add.at(rows, f, edge)
+    return rows
 
 
 def _surface_moments(t: np.ndarray) -> np.ndarray:
