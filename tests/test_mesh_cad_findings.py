@@ -4,6 +4,7 @@ mesh moved), checked against an independent number or the reading a user must se
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from pathlib import Path
 
@@ -120,18 +121,31 @@ def test_a_shoulder_pushed_into_a_body_drawn_solid_is_weighed_once(tmp_path, bui
 
 # --- a nose pulled off, its shoulder still in the bore ------------------------------------------------------------
 
-def dom_nose_pulled(tmp_path, pulled: float):
-    """dom_rocket_seated (its axis along y, the nose its foremost shell) with the nose moved ``pulled`` mm forward,
-    loaded as PLA."""
+@functools.cache
+def _dom_parts() -> tuple:
+    """dom_rocket_seated's shells (trimesh), read and split once per test process: each test moves copies."""
     import trimesh
 
-    mesh = trimesh.load(REAL / "dom_rocket_seated.stl")
-    parts = mesh.split(only_watertight=False)
-    nose = max(range(len(parts)), key=lambda i: parts[i].bounds[0][1])
-    parts[nose].apply_translation([0.0, pulled, 0.0])
-    path = tmp_path / "pulled.stl"
-    trimesh.util.concatenate(list(parts)).export(path)
+    return tuple(trimesh.load(REAL / "dom_rocket_seated.stl").split(only_watertight=False))
+
+
+def dom_moved(tmp_path, which: str, along: float):
+    """dom_rocket_seated (its axis along y, nose +y) with its nose (the foremost shell) or its fin can (the aftmost)
+    moved ``along`` mm along +y, loaded as PLA."""
+    import trimesh
+
+    parts = [p.copy() for p in _dom_parts()]
+    fore = [p.bounds[0][1] for p in parts]
+    moved = int(np.argmax(fore) if which == "nose" else np.argmin(fore))
+    parts[moved].apply_translation([0.0, along, 0.0])
+    path = tmp_path / f"{which}_moved.stl"
+    trimesh.util.concatenate(parts).export(path)
     return windtunnel.load(path, material="PLA")
+
+
+def dom_nose_pulled(tmp_path, pulled: float):
+    """dom_rocket_seated with the nose moved ``pulled`` mm forward, loaded as PLA."""
+    return dom_moved(tmp_path, "nose", pulled)
 
 
 @pytest.mark.skipif(not REAL.is_dir(), reason="the real meshes are not here")

@@ -316,13 +316,18 @@ def _samples(t: np.ndarray, area: np.ndarray, shell: np.ndarray, which: np.ndarr
 def _nearest(own: np.ndarray, rest: np.ndarray, tree) -> float:
     """The least distance from the points ``own`` to the points ``rest``. Only those of ``rest`` in ``own``'s box
     widened by ``reach`` are searched (a tree of all the others for each of many small parts took seconds),
-    ``reach`` doubled until the nearest found lies within it: then it is the nearest of all."""
+    ``reach`` doubled until the nearest found lies within it: then it is the nearest of all. Every point of ``own``
+    is searched only as far as the nearest found from a few of them (a tree's search for a point far from all took
+    2 s for a tube's 26,000 points beside a second rocket in the file)."""
     lo, hi = own.min(axis=0), own.max(axis=0)
     reach = max(float((hi - lo).max()), 1e-12)
+    few = own[::max(1, len(own) // FEW_POINTS)]
     while True:
         near = rest[np.all((rest >= lo - reach) & (rest <= hi + reach), axis=1)]
         if len(near):
-            d = float(tree(near).query(own, k=1)[0].min())
+            search = tree(near)
+            bound = float(search.query(few, k=1)[0].min())
+            d = min(bound, float(search.query(own, k=1, distance_upper_bound=bound * (1.0 + 1e-9))[0].min()))
             if d <= reach:
                 return d
         reach *= 2.0
