@@ -407,7 +407,8 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
     The air quoted is the least met all round (``_all_round``): the closest sector's was a ridge's, less the
     further the part was pulled (dom_rocket_seated's nose 8 mm off: 0.407 mm, not 8.25). A seated
     joint read as a relief, with more air outside than a fit's clearance, is put in ``notes`` (a nose 3 mm short
-    of home: read in place, but said)."""
+    of home: read in place, but said). With no such air outside, a part fitted into or over the next and standing off
+    it inside the outline all round is one too (``_socket_gap``: a fin can pulled aft off the tube it sleeves)."""
     from . import shells
 
     x_body = rec.stations.x
@@ -469,7 +470,14 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
                      "(a nose short of its tube), seat it in CAD: the length and the CP are read as drawn"
                      for x, air in sorted(relieved))
     if not found:
-        return ()
+        socket = _socket_gap(rays, rec, touching, waist)
+        if socket is None:
+            return ()
+        x, gap = socket
+        return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
+                f"two shells at x = {x / scale:.4g} {unit}, all round it inside the outline, where one fits into the "
+                "other: a part pulled off the next, the gap hidden in its socket; a fit's clearance is at most "
+                f"{touching / scale:.2g} {unit}); {ASSEMBLED_HINT}",)
     x, gap, seated, faces = min(found)       # the foremost joint (the file's order of shells says nothing)
     allowed = (f"a fit's clearance is at most {CLEARANCE / scale:.2g} {unit}" if not seated else
                f"seated, with more air outside than a relief: a relief's is at most {relief / scale:.2g} {unit} "
@@ -481,6 +489,40 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
             f"two shells at x = {x / scale:.4g} {unit}, all round it{where}: a part pulled off the next"
             f"{', or not pushed home' if faces is not None else ', its shoulder showing'}; {allowed}); "
             f"{ASSEMBLED_HINT}",)
+
+
+def _socket_gap(rays, rec: Recognition, touching: float, waist: float) -> tuple[float, float] | None:
+    """(where it starts, how long) the air along the axis inside the body's outline between two shells that overlap
+    along it, one fitted into the other, where they come no nearer than ``touching`` in 9 of the 12 sectors round
+    the axis: a part pulled off the one it fits into or over, the gap hidden in the socket, none outside (a fin can
+    sleeved over a tube's end pulled 5 mm aft: its rim still over the tube, the tube's end 5 mm off the can's
+    floor). Seated, such parts touch along the axis all round (dom_rocket_seated's joints), or stand a fit apart
+    (EP-R1's nose: 0.25-0.33 mm). The foremost such joint; None where there is none."""
+    from . import shells
+
+    x_body, last = rec.stations.x, len(rec.stations.x) - 1
+    extent = {int(k): (float(rays.x[rays.shell == k].min()), float(rays.x[rays.shell == k].max()))
+              for k in np.unique(rays.shell)}
+    found = []
+    for (a, b), rows in shells.facing(rays).items():
+        lo, hi = max(extent[a][0], extent[b][0]), min(extent[a][1], extent[b][1])
+        if hi - lo <= touching:      # they do not overlap along the axis: no fit of one into the other
+            continue
+        y, z = rays.across(rows[:, 2].astype(np.int64)).T
+        station = np.searchsorted(x_body, rows[:, 1], side="right").clip(0, last)
+        joint = (np.hypot(y, z) < rec.radius[station]) & (rows[:, 1] <= hi + touching) \
+            & (rows[:, 1] + rows[:, 0] >= lo - touching)
+        if not joint.any():
+            continue
+        sector = np.floor((np.arctan2(z[joint], y[joint]) + math.pi) / (math.pi / 6)).astype(int) % 12
+        closest = np.full(12, np.inf)
+        np.minimum.at(closest, sector, rows[joint, 0])
+        apart = np.isfinite(closest) & (closest > touching) & (closest <= waist)
+        if np.count_nonzero(apart) >= 9:
+            gap = float(np.sort(closest[apart])[::-1][8])       # the least met in 9 sectors
+            near = joint & (rows[:, 0] >= gap - touching) & (rows[:, 0] <= gap + touching)
+            found.append((float(np.median(rows[near, 1])), gap))
+    return min(found) if found else None
 
 
 def _faces_apart(rows: np.ndarray, y: np.ndarray, z: np.ndarray, inner: np.ndarray, joint: np.ndarray,
