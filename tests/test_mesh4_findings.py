@@ -1,5 +1,7 @@
 """Findings of the mesh4 round on CAD meshes: a print's walls were weighed at the surface, as area × wall, not
-where they lie, behind it (a cone of 20 mm radius at a 1 mm wall 5.9 % heavy, its CG 0.35 mm aft)."""
+where they lie, behind it (a cone of 20 mm radius at a 1 mm wall 5.9 % heavy, its CG 0.35 mm aft); a real fin can
+pulled off its tube read whole, its gap hidden in the socket; the same fin can exported inside out was refused as
+no body of revolution."""
 from __future__ import annotations
 
 import math
@@ -7,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from test_mesh_cad_findings import REAL, _dom_parts, dom_moved
 from windtunnel import meshing
 from windtunnel.inputs.mesh import thickness
 
@@ -67,3 +70,40 @@ def test_a_print_s_walls_weigh_and_balance_as_the_hollow_solid(shape, wall, rel,
     assert held.centroid[0] == pytest.approx(x, abs=cg)
     assert second[1, 1] + second[2, 2] == pytest.approx(axial, rel=0.01)
     assert second[0, 0] + second[2, 2] == pytest.approx(across, rel=0.01)
+
+
+@pytest.mark.skipif(not REAL.is_dir(), reason="the real meshes are not here")
+@pytest.mark.parametrize("pulled", [2.0, 8.0])
+def test_a_real_fin_can_pulled_off_its_tube_is_exploded(tmp_path, pulled):
+    """dom_rocket_seated's fin can (its aftmost shell, sleeved over the fuselage's end 13 mm deep) pulled 2-12 mm aft
+    read whole (2 mm: 3.52 cal as PLA, 498.2 mm long): outside, its rim still over the tube, no air shows; the tube's
+    end stood the pull off the can's floor, inside the outline. Seated, the two touch there all round
+    (test_mesh_cad_findings: pulled 0, whole)."""
+    import windtunnel
+
+    rocket = dom_moved(tmp_path, "fin can", -pulled)
+    assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
+    (reason,) = rocket.incomplete
+    assert "inside the outline, where one fits into the other" in reason and "hidden in its socket" in reason
+    gap = float(reason.split("(")[1].split(" mm of air")[0])
+    assert gap == pytest.approx(pulled, abs=0.1), reason
+    assert windtunnel.analyze(rocket).verdict == "incomplete"
+
+
+@pytest.mark.skipif(not REAL.is_dir(), reason="the real meshes are not here")
+def test_a_real_fin_can_written_inside_out_reads_as_the_rocket(tmp_path):
+    """dom_rocket_seated with its fin can's triangles wound inward (its normals flipped, as one part exported apart
+    can be) was refused, "no body of revolution found along the long axis": its negative volume tilted the axis the
+    volume integrals give. Turned outward, it reads as the file as published does (the independent reading)."""
+    import trimesh
+    import windtunnel
+
+    parts = [p.copy() for p in _dom_parts()]
+    parts[int(np.argmin([p.bounds[0][1] for p in parts]))].invert()
+    path = tmp_path / "inside_out.stl"
+    trimesh.util.concatenate(parts).export(path)
+    turned, published = (windtunnel.load(p, material="PLA") for p in (path, REAL / "dom_rocket_seated.stl"))
+    assert any("1 of 4 shells were inside out" in w for w in turned.warnings), turned.warnings
+    assert turned.mesh.item.mass == pytest.approx(published.mesh.item.mass, rel=1e-6)
+    assert turned.mesh.item.x == pytest.approx(published.mesh.item.x, abs=1e-6)
+    assert windtunnel.analyze(turned).verdict == windtunnel.analyze(published).verdict
