@@ -418,9 +418,10 @@ def _shells_outward(tris32: np.ndarray, label: np.ndarray, warnings: list[str]) 
     lo, hi = np.full((count, 3), np.inf), np.full((count, 3), -np.inf)
     np.minimum.at(lo, label, corners.min(axis=1))
     np.maximum.at(hi, label, corners.max(axis=1))
-    within = np.array([any(j != i and volume[j] > 0 and np.all(lo[j] <= lo[i]) and np.all(hi[i] <= hi[j])
-                           for j in range(count)) for i in range(count)])
-    turn = (volume < 0) & ~within
+    # (i, j): shell i's box within shell j's, j outward
+    within = (lo[None, :] <= lo[:, None]).all(axis=2) & (hi[:, None] <= hi[None, :]).all(axis=2) & (volume > 0)
+    np.fill_diagonal(within, False)
+    turn = (volume < 0) & ~within.any(axis=1)
     if not turn.any():
         return None
     warnings.append(f"{int(turn.sum())} of {count} shells were inside out (their normals pointing inwards), not "

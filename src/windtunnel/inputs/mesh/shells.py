@@ -252,6 +252,7 @@ def inside_solid(r: Rays, shell: int, solid: np.ndarray) -> float:
 
 SAMPLES = 60_000       # points spread over the whole surface to measure the gaps between shells
 FEW_POINTS = 256       # a shell sampled at fewer points is searched for in one tree of all of them
+BOUND_POINTS = 256     # a bigger one's points first searched from: their nearest bounds the search from all
 
 
 def gaps(t: np.ndarray, shell: np.ndarray, which: np.ndarray,
@@ -321,7 +322,7 @@ def _nearest(own: np.ndarray, rest: np.ndarray, tree) -> float:
     2 s for a tube's 26,000 points beside a second rocket in the file)."""
     lo, hi = own.min(axis=0), own.max(axis=0)
     reach = max(float((hi - lo).max()), 1e-12)
-    few = own[::max(1, len(own) // FEW_POINTS)]
+    few = own[::max(1, len(own) // BOUND_POINTS)]
     while True:
         near = rest[np.all((rest >= lo - reach) & (rest <= hi + reach), axis=1)]
         if len(near):
