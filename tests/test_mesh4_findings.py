@@ -15,8 +15,8 @@ from windtunnel.inputs.mesh import thickness
 
 
 def _solid_cone(radius: float, height: float, apex: float) -> tuple[float, float, float, float]:
-    """A solid cone's (volume, centroid along its axis, ∫(y² + z²) dV, ∫(x − x̄)² + z² dV about its centroid):
-    apex at ``apex`` on the x axis, base ``height`` further on (closed forms: 3/4 of the height from the apex,
+    """A solid cone's (volume, centroid along its axis, ∫(y² + z²) dV, ∫(x − x̄)² + z² dV about its
+    centroid: apex at ``apex`` on the x axis, base ``height`` further on (closed forms: 3/4 of the height from the apex,
     3/10 V R² about the axis, V (3/20 R² + 3/80 H²) across it)."""
     v = math.pi * radius ** 2 * height / 3.0
     return v, apex + 0.75 * height, 0.3 * v * radius ** 2, v * (0.15 * radius ** 2 + 0.0375 * height ** 2)

@@ -171,9 +171,9 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
         method = (f"{SOLID_METHOD} As a 3D print of {label} ({rho:g} kg/m³): walls of {wall_m * 1000:g} mm at the "
                   "surface (the surface integrals × the wall, each slab's mass half its depth in, less the slabs' "
                   "overlap at the edges between faces: the inner offset's to the wall squared), each no deeper than "
-                  "half the part is thick behind it (the run of solid along rays on three axes, times the cosine of the "
-                  f"normal), and {fill * 100:g} % infill in the rest, ρ[(1 − f)·∫min(w, d/2) dA + f·V]: where the "
-                  "part is thinner than two walls it prints solid.")
+                  "half the part is thick behind it (the run of solid along rays on three axes, times the cosine of "
+                  f"the normal), and {fill * 100:g} % infill in the rest, ρ[(1 − f)·∫min(w, d/2) dA + f·V]: where "
+                  "the part is thinner than two walls it prints solid.")
     else:
         dist = solid
         name = f"mesh (solid {label})"

@@ -95,7 +95,8 @@ def walls(tris: np.ndarray, origin: np.ndarray, wall: float, shell: np.ndarray, 
 
 def _depth_rows(p: np.ndarray, n: np.ndarray, a: np.ndarray, h: np.ndarray) -> np.ndarray:
     """Per crossing at ``p`` (outward unit normal ``n``, area ``a``), a slab h deep behind it less the same mass at
-    ``p``: ∫₀ʰ (p − n s) ds = h p − h²/2 n, ∫₀ʰ (p − n s)(p − n s)ᵀ ds = h p pᵀ − h²/2 (p nᵀ + n pᵀ) + h³/3 n nᵀ."""
+    ``p``: ∫₀ʰ (p − n s) ds = h p − h²/2 n,
+    ∫₀ʰ (p − n s)(p − n s)ᵀ ds = h p pᵀ − h²/2 (p nᵀ + n pᵀ) + h³/3 n nᵀ."""
     pn = np.einsum("ni,nj->nij", p, n)
     second = (-0.5 * h * h)[:, None, None] * (pn + pn.transpose(0, 2, 1)) \
         + (h ** 3 / 3.0)[:, None, None] * np.einsum("ni,nj->nij", n, n)
@@ -103,15 +104,15 @@ def _depth_rows(p: np.ndarray, n: np.ndarray, a: np.ndarray, h: np.ndarray) -> n
     return np.column_stack([np.zeros(len(p)), first, (second * a[:, None, None]).reshape(-1, 9)])
 
 
-EDGE_TAN_MAX = 2.0   # a convex edge's tan(θ/2) at most (θ ≈ 127°): sharper is a thin wedge, its walls its own solid
+EDGE_TAN_MAX = 2.0   # a convex edge's tan(θ/2) at most (θ ≈ 127°): sharper is a thin wedge, its walls its solid
 
 
 def _edge_rows(t: np.ndarray, shell: np.ndarray, skip: np.ndarray) -> np.ndarray:
     """Per triangle, the walls' volume its edges take away per h² of wall (and that volume's moments), as 13
     columns: walls h deep behind two faces meeting at a convex edge of exterior angle θ overlap by h² tan(θ/2) per
-    length of edge, and leave h² θ/2 between them at a concave one (a polyhedron's inner parallel body, Steiner's
-    formula to h²; both h² θ/2 as θ → 0: ∫ h² H dA on a curved surface, H its mean curvature); each edge's share
-    lies on the edge itself, half of it given to each of its two faces."""
+    length of edge, and leave h² θ/2 between them at a concave one (a polyhedron's inner parallel body,
+    Steiner's formula to h²; both h² θ/2 as θ → 0: ∫ h² H dA on a curved surface, H its mean curvature); each
+    edge's share lies on the edge itself, half of it given to each of its two faces."""
     rows = np.zeros((len(t), 13))
     corners, index = np.unique(t.reshape(-1, 3), axis=0, return_inverse=True)
     v = index.reshape(-1, 3)
