@@ -1,8 +1,8 @@
 """A 3D print's mass judged part by part, where it is thin (a CAD tester's findings): a thin printed tube and a
 solid nose in one file were weighed solid together ("the walls would fill the whole part"), or the tube's
 walls counted twice over; an open mesh's print dropped --infill unsaid. Each mesh is built here; the numbers
-are the hand ones: a part thinner than two walls prints solid, a thicker one is walls (area × wall) plus infill
-in the rest."""
+are the hand ones: a part thinner than two walls prints solid, a thicker one is its walls plus infill
+in the rest (the part less its inner offset: area × wall was 5 % heavy on a 12.4 mm cone nose at 0.8 mm)."""
 from __future__ import annotations
 
 import math
@@ -47,19 +47,32 @@ def _load(tmp_path: Path, parts, name: str = "r.stl", **kw):
     return windtunnel.load(path, material="PLA", nose="-", axis="x", **kw)
 
 
+def _inner(k: int, wall: float) -> tuple[float, float]:
+    """(volume, centroid x) of ``_parts``' part ``k`` (not fused) less its walls, its inner offset ``wall`` in: the
+    nose cone's is a cone alike, its apex wall / sin(half angle) behind the tip and its base a wall inside; a fin
+    plate's, its planform inset by the wall (mitred) and its thickness less two walls."""
+    from shapely.geometry import Polygon
+
+    if k == 0:
+        tip = wall / math.sin(math.atan2(R, NOSE))
+        height = NOSE - wall - tip
+        return math.pi * (height * R / NOSE) ** 2 * height / 3.0, tip + 0.75 * height
+    fins = _fins()
+    inset = Polygon(fins.points).buffer(-wall, join_style=2, mitre_limit=100.0)
+    return inset.area * (fins.thickness - 2 * wall), fins.x_root_le + inset.centroid.x
+
+
 def _by_hand(parts, wall: float, fill: float) -> tuple[float, float]:
-    """(mass, CG x) with each part weighed whole: solid, or (1 − f)·w·A at its surface's centroid and f·V at its
-    volume's (trimesh's volume, area and centroids, independently)."""
+    """(mass, CG x) with each part weighed whole: solid, or its walls (the part less its inner offset, ``_inner``)
+    and f of the rest (trimesh's volume and centroid, independently)."""
     import trimesh
     total = moment = 0.0
-    for tris, solid in parts:
+    for k, (tris, solid) in enumerate(parts):
         tm = trimesh.Trimesh(vertices=tris.reshape(-1, 3), faces=np.arange(3 * len(tris)).reshape(-1, 3))
-        v, a = tm.volume, tm.area
-        xv, xa = tm.center_mass[0], float(tm.area_faces @ tm.triangles_center[:, 0]) / a
-        walls = 0.0 if solid else (1 - fill) * wall * a
-        m = v if solid else walls + fill * v
-        total += m
-        moment += v * xv if solid else walls * xa + fill * v * xv
+        v, xv = tm.volume, tm.center_mass[0]
+        inner, xi = (0.0, 0.0) if solid else _inner(k, wall)
+        total += v - (1 - fill) * inner
+        moment += v * xv - (1 - fill) * inner * xi
     return RHO * total, moment / total
 
 
@@ -104,14 +117,15 @@ def test_the_mass_changes_smoothly_with_the_wall(tmp_path):
 
 
 def test_a_solid_cylinder_is_walls_and_infill_by_hand(tmp_path):
-    """A solid cylinder of radius R and length L (a motor modelled solid): 2πR·w·L + 2·πR²·w of wall, and
-    f·π(R − w)²·(L − 2w) of infill, within the thin-shell approximation's per cent; at 100 % it is solid."""
+    """A solid cylinder of radius R and length L (a motor modelled solid): πR²L − π(R − w)²(L − 2w) of wall (area
+    × wall, 2πR·w·L + 2·πR²·w, was 9 % more at w/R = 0.12), and f·π(R − w)²·(L − 2w) of infill; at 100 % it is
+    solid."""
     r, length, w, f = 0.0065, 0.047, 0.0008, 0.10
     tris = meshing.revolve(np.array([0.0, 0.0, length, length]), np.array([0.0, r, r, 0.0]), 256)
     path = tmp_path / "cyl.stl"
     path.write_bytes(meshing.stl_bytes(tris / 0.001))
     mass = windtunnel.load(path, material="PLA", wall="0.8 mm", infill=10, nose="-", axis="x", units="mm").masses[0].mass
-    walls = 2 * math.pi * r * w * length + 2 * math.pi * r * r * w
+    walls = math.pi * (r * r * length - (r - w) ** 2 * (length - 2 * w))
     assert mass == pytest.approx(RHO * (walls + f * math.pi * (r - w) ** 2 * (length - 2 * w)), rel=0.01)
     full = windtunnel.load(path, material="PLA", wall="0.8 mm", infill=100, nose="-", axis="x", units="mm").masses[0].mass
     assert full == pytest.approx(RHO * math.pi * r * r * length, rel=1e-4)
