@@ -117,9 +117,9 @@ def test_the_mass_changes_smoothly_with_the_wall(tmp_path):
 
 
 def test_a_solid_cylinder_is_walls_and_infill_by_hand(tmp_path):
-    """A solid cylinder of radius R and length L (a motor modelled solid): πR²L − π(R − w)²(L − 2w) of wall (area
-    × wall, 2πR·w·L + 2·πR²·w, was 9 % more at w/R = 0.12), and f·π(R − w)²·(L − 2w) of infill; at 100 % it is
-    solid."""
+    """A solid cylinder of radius R and length L (a motor modelled solid): πR²L − π(R − w)²(L − 2w) of
+    wall (area × wall, 2πR·w·L + 2·πR²·w, was 9 % more at w/R = 0.12), and f·π(R − w)²·(L − 2w) of
+    infill; at 100 % it is solid."""
     r, length, w, f = 0.0065, 0.047, 0.0008, 0.10
     tris = meshing.revolve(np.array([0.0, 0.0, length, length]), np.array([0.0, r, r, 0.0]), 256)
     path = tmp_path / "cyl.stl"
