@@ -312,7 +312,8 @@ def _quantity(value: str, example: str) -> tuple[float, str | None]:
 # A length or a mass in two units, as a US kit's plans or a kitchen scale give one: feet and inches ("3 ft 2 in",
 # `3' 2"`, "5 ft 6 1/2 in"), pounds and ounces ("1 lb 4 oz"): a whole number of the larger unit, then under one of it
 # in the smaller, read as the sum in the smaller (38 in, 20 oz). Any other pair ("1 m 20 cm") is refused, not read.
-_TWO_UNITS = re.compile(r"^\s*([-+]?)(\d+(?:\.\d+)?)(?![\d.eE])\s*([^\W\d_]+\.?|['′’\"″”“]{1,2})\s*,?\s*(\d.*?)\s*$")
+_TWO_UNITS = re.compile(r"^\s*([-+]?)(\d+(?:\.\d+)?)(?![\d.eE])\s*([^\W\d_]+\.?|['′’\"″”“]{1,2})"   # 3 ft
+                        r"\s*,?\s*(\d.*?)\s*$")   # 2 in
 COMPOUND = {"ft": ("in", 12, "a foot"), "lb": ("oz", 16, "a pound")}   # the larger: (the smaller, how many, said)
 
 

@@ -355,7 +355,8 @@ def ork_launch_notes(design, config, rail: float | None, site_altitude: float | 
     elif rail_given is not None and (short := min(stored["rods"], key=lambda r: r[1], default=None)) \
             and short[1] < (1 - 0.05) * rail_given:
         named = "" if len(stored["rods"]) == 1 else f" '{printable(short[0], 60)}'"
-        out.append(f"OpenRocket's saved simulation{named} of {THIS_CONFIGURATION} launched from a {short[1]:.3g} m rod, shorter than the {rail_given:.3g} m --rail gives: judged "
+        out.append(f"OpenRocket's saved simulation{named} of {THIS_CONFIGURATION} launched from a {short[1]:.3g} m "
+                   f"rod, shorter than the {rail_given:.3g} m --rail gives: judged "
                    f"here from the rail given alone (--rail \"{short[1]:.4g} m\" judges it from that rod)")
     elif rail is not None and (off := _apart(stored["rods"], lambda v: abs(v - rail) > 0.05 * rail)):
         out.append(f"OpenRocket's saved simulations of {THIS_CONFIGURATION} launched from rods of "

@@ -54,8 +54,8 @@ def unsaid_separations(lower_stages, config: str | None) -> list[str]:
         if (st if own is None else own).findtext("separationevent"):
             continue
         out.append(f"stage '{(st.findtext('name') or '?').strip()}' names no <separationevent> (OpenRocket saves one "
-                   "for every stage: a file made by hand?): it separates at its motor's ejection charge, the default of "
-                   "today's OpenRocket; OpenRocket 1.x separated it at the upper stage's ignition. Give the event "
+                   "for every stage: a file made by hand?): it separates at its motor's ejection charge, the default "
+                   "of today's OpenRocket; OpenRocket 1.x separated it at the upper stage's ignition. Give the event "
                    "to be sure which is flown")
     return out
 
