@@ -83,7 +83,10 @@ def test_fly_all_configs_names_the_rail_and_openrockets_rod(run_cli):
     assert rod.replace("this configuration", "configuration 1") in out.splitlines()
     assert json.loads(run_cli("fly", TWO_STAGE, "--all-configs", "--json")[1])["rail_length"] == 1.0
     code, out, err = run_cli("fly", TWO_STAGE, "--all-configs", "--rail", "3.048 m")
-    assert "from a 3.05 m rail" in out.splitlines()[0] and "rod" not in out
+    # (OpenRocket's rod for configuration 1; configuration 2's saved run used a shorter 1.016 m rod, still said)
+    rods = [line for line in out.splitlines() if "rod" in line]
+    assert "from a 3.05 m rail" in out.splitlines()[0] and len(rods) == 1 and "configuration 1" not in rods[0]
+    assert "configuration 2 launched from a 1.02 m rod, shorter than the 3.05 m --rail gives" in rods[0]
 
 
 @pytest.mark.parametrize("command", ["analyze", "fly"])
