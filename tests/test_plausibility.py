@@ -294,7 +294,7 @@ def test_an_infill_as_a_fraction_is_an_error_that_says_so(run_cli):
     line = error_line(run_cli, "analyze", mesh, "--wall", "1.2 mm", "--infill", "0.2")
     assert line.endswith("--infill: is a percentage (0–100): 0.2 % is next to none; for 20 % give --infill 20 "
                          "(no infill: 0)")
-    for fine in ("0", "1", "20"):
+    for fine in ("0", "1%", "20"):   # (a bare 1 is asked: 1 %, or a slicer's 1.0? test_slips2_findings)
         assert run_cli("analyze", mesh, "--wall", "1.2 mm", "--infill", fine)[0] == 0
 
 

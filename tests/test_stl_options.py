@@ -125,15 +125,37 @@ def test_mass_models(tmp_path, alpha_tris):
     measured = windtunnel.load(path, mass="85 g").masses[0]
     assert measured.mass == pytest.approx(0.085)
     assert measured.x == pytest.approx(solid.x)
-    # Each part (trimesh's split, independently) ρ[(1 − f)·w·A + f·V] with f = 15 %, or solid where its walls fill
-    # it (A·w ≥ V: the 0.5 mm lug at 0.8 mm, the 2 mm fins too at 1.2 mm), within the thin-shell approximation's
-    # half per cent (a fin's edges, the nose tip are thinner than two walls).
+    # Each part (trimesh's split, independently) ρ[(V − V_in) + f·V_in], V_in its inner offset by the wall (shapely):
+    # a fin plate its planform inset by w times t − 2w, the solid body of revolution its meridian section inset by
+    # w and revolved (Pappus), none where its walls fill it (A·w ≥ V: the 0.5 mm lug at 0.8 mm, the 2 mm fins too
+    # at 1.2 mm). (Area × wall, the thin-shell reading, counted the walls' overlap at edges twice: 3 % heavy.)
     for wall in (0.0008, 0.0012):
-        parts = sum(p.volume if p.area * wall >= p.volume else 0.85 * wall * p.area + 0.15 * p.volume
-                    for p in tm.split(only_watertight=False))
+        parts = sum(p.volume - (1 - 0.15) * _inner_offset_volume(p, wall) for p in tm.split(only_watertight=False))
         printed = windtunnel.load(path, material="PETG", wall=f"{wall * 1000:g} mm", infill=15).masses[0]
         assert printed.mass == pytest.approx(1270 * parts, rel=0.005)
         assert printed.mass < 1270 * volume
+
+
+def _inner_offset_volume(part, wall: float) -> float:
+    """The volume of a part of the Alpha's mesh deeper than ``wall`` below its surface: 0 where its walls fill it;
+    a plate (a fin) its planform's inset times its thickness less two walls; else a solid of revolution about x,
+    its meridian section (the widest ring at each station, mirrored) inset and revolved (Pappus)."""
+    from shapely.geometry import MultiPoint, Polygon, box
+    if part.area * wall >= part.volume:
+        return 0.0
+    v = part.vertices - part.vertices.mean(axis=0)
+    sv, axes = np.linalg.svd(v, full_matrices=False)[1:]
+    if sv[2] / sv[1] < 0.2:   # a plate: its thickness along its least direction
+        q = v @ axes.T
+        return max(np.ptp(q[:, 2]) - 2 * wall, 0.0) * MultiPoint(q[:, :2]).convex_hull.buffer(-wall).area
+    x, r = part.vertices[:, 0], np.hypot(part.vertices[:, 1], part.vertices[:, 2])
+    ring = {}
+    for xi, ri in zip(np.round(x, 9), r):
+        ring[xi] = max(ring.get(xi, 0.0), ri)
+    top = [(xi, ring[xi]) for xi in sorted(ring)]
+    section = Polygon(top + [(xi, -ri) for xi, ri in reversed(top)]).buffer(0)
+    inset = section.buffer(-wall).intersection(box(x.min() - 1, 0.0, x.max() + 1, r.max() + 1))
+    return 0.0 if inset.is_empty else 2 * np.pi * inset.area * inset.centroid.y
 
 
 def test_pitch_inertia_of_a_solid_cylinder(tmp_path):
