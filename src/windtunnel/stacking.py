@@ -32,12 +32,21 @@ def shifted(rocket: Rocket, dx: float) -> Rocket:
         pods=tuple(replace(p, body=tuple(map(seg, p.body)), fins=tuple(map(fin, p.fins))) for p in rocket.pods))
 
 
+AFTER_SEPARATION = "ignites after separation"   # (an upper stage's motor: the staged flight burns it)
+
+
+def of_the_stack_alone(warning: str) -> bool:
+    """Whether ``warning`` is of the stack analysed as one rocket only (an upper stage's motor carried unlit), not
+    of its staged flight, which lights that motor (fly's staged flight leaves it unsaid)."""
+    return f"' {AFTER_SEPARATION}: counted as a fixed mass" in warning
+
+
 def unlit_motor(mount: MotorMount, owner: str, burning: str, same_stage: bool = False) -> tuple[MassItem, str]:
     """A motor that does not burn in this configuration (a later stage's): a fixed mass at its CG, with the
     pitch inertia of a solid cylinder (I = m (r²/4 + L²/12)), and the warning that says so."""
     mo = mount.motor
     item = MassItem(f"motor {mo.designation} ({owner})", mo.total_mass, mount.cg,
                     mo.total_mass * ((mo.diameter / 2) ** 2 / 4 + mo.length**2 / 12), origin="motor")
-    when = "is a second motor in the same stage" if same_stage else "ignites after separation"
+    when = "is a second motor in the same stage" if same_stage else AFTER_SEPARATION
     return item, (f"motor {mo.designation} in '{owner}' {when}: counted as a fixed mass of "
                   f"{1000 * mo.total_mass:.0f} g; the burn analysed is that of {burning}")

@@ -140,7 +140,7 @@ def day_options(command):
         click.option("--wind-from", "wind_from_text", metavar="DEG",
                      help="Where the wind blows from, degrees clockwise from north or a compass point (W, NNE) "
                           "[default: the design's [launch] wind_from, else 270, a westerly]. The rail leans into it."),
-        click.option("--wind-profile", type=click.Choice(["power", "log", "uniform"]),
+        click.option("--wind-profile", type=click.Choice(["power", "log", "uniform"], case_sensitive=False),
                      help="Wind against height: power law (1/7), logarithmic (z0 3 cm) or uniform [default: the "
                           "design's [launch] wind_profile, else power]."),
         click.option("--wind-height", "wind_height_text", metavar="LENGTH",
@@ -349,7 +349,7 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
 @click.option("--delay", type=DelayOrPlugged(*limits.RANGES["delay"].bounds), metavar="S",
               help='Ejection delay after burnout, e.g. "5 s" (a bare number is in seconds), or P: plugged, no charge '
                    "(a reload's plugged forward closure) [default: the design's, else the motor's best].")
-@click.option("--eject", type=click.Choice(list(CHOICES["eject"])),
+@click.option("--eject", type=click.Choice(list(CHOICES["eject"]), case_sensitive=False),
               help="When the recovery deploys: the motor's delay charge, at apogee (plugged motor with "
                    "electronic deployment), or never [default: the recovery's own deployment event "
                    "(OpenRocket's, or deploy = \"apogee\" in [recovery]), else the delay].")
@@ -369,12 +369,14 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
               "instead of the build-up (on the body cross-section); a staged design takes one per stage, numbered "
               "from the top like --motor: --cd 2=0.62 for stages 1–2 on stage 2's motor, --cd 1=0.48 for stage 1 "
               "alone (a stage without one takes the build-up).")
-@click.option("--finish", type=click.Choice(["rough", "unfinished", "regular", "smooth", "polished"]),
+@click.option("--finish", type=click.Choice(["rough", "unfinished", "regular", "smooth", "polished"],
+                                           case_sensitive=False),
               help="Surface finish (skin-friction roughness) [default: the design's finish, else regular].")
-@click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil", "wedge"]),
+@click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil", "wedge"], case_sensitive=False),
               help="Fin edge profile (leading- and trailing-edge drag; wedge: sharp edges, a thin wing's wave drag "
               "past Mach 1) [default: the design's, else rounded].")
-@click.option("--method", type=click.Choice(list(CHOICES["method"])), default="rigid", show_default=True,
+@click.option("--method", type=click.Choice(list(CHOICES["method"]), case_sensitive=False), default="rigid",
+              show_default=True,
               help="rigid: pitch and yaw in the wind; point: a point mass whose nose follows its path, in "
                    "still air; memo: the memo's fixed-step recipe (eqs. 29–35).")
 @click.option("--dt", type=Seconds(**SPANS["flight_dt"].click), default=0.005, show_default=True,
@@ -437,7 +439,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, wind_text, sit
             from .fly_staged import fly_staged_design, with_stack_findings
             stack, staged = fly_staged_design(design, {**inputs, "config": str(number)}, None, launch, build_up,
                                               eject, delay, method, judged=True)[1:]
-            return with_stack_findings(stack, launch, staged)[0]
+            staged = with_stack_findings(stack, launch, staged)[0]
+            return dataclasses.replace(staged, flight=_with_read_warnings(stack, staged.flight))
         def notes(path, number):   # as fly --config N notes them: its OpenRocket run's rod, site or air
             return _launch_said(path, rail_text, site_text, str(number), launch, day["angle"], temperature)
         click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given=bool(cds),
@@ -460,7 +463,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, wind_text, sit
                                                      method, cds, plugged, judged=True)[1:]
         staged, in_wind = staged_cmd.with_stack_findings(stack, launch, staged)
         staged = dataclasses.replace(staged, flight=_with_swept_wedges(
-            stack, fin_section, _with_launch_rules(stack, launch, staged.flight)))
+            stack, fin_section, _with_launch_rules(stack, launch, _with_read_warnings(stack, staged.flight))))
         check_outputs(input_files(path, stack), plot=plot_path)
         if plot_path:
             from ..present.staged_plot import plot_staged
@@ -612,6 +615,16 @@ def _with_model_warnings(rocket, flight):
     """The flight, its first warnings the model's own (a mesh's units guess, a fin root on a tapering body), as the
     text leads with them: ``--json`` and ``--all-configs``' count carry what the terminal says."""
     said = tuple(dict.fromkeys((*rocket.warnings, *flight.warnings)))
+    return dataclasses.replace(flight, warnings=said) if said != tuple(flight.warnings) else flight
+
+
+def _with_read_warnings(stack, flight):
+    """A staged flight, its first warnings the reader's of the file, as analyze says them (a stage naming no
+    <separationevent>, a shoulder wider than its bore): fly said none of them. Not the stack's unlit upper motor,
+    which the staged flight lights (``stacking.of_the_stack_alone``)."""
+    from ..stacking import of_the_stack_alone
+    read = [w for w in stack.warnings if not of_the_stack_alone(w)]
+    said = tuple(dict.fromkeys((*read, *flight.warnings)))
     return dataclasses.replace(flight, warnings=said) if said != tuple(flight.warnings) else flight
 
 
