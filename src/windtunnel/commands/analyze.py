@@ -8,7 +8,7 @@ import click
 from ..errors import InputError
 from ..option_rules import SPANS
 from ..typed_lengths import balance_point
-from .common import (Degrees, Finite, input_options, load_input, mach_option, ork_launch_notes,
+from .common import (AngleNotRadians, Calibers, input_options, load_input, mach_option, ork_launch_notes,
                      parse_speed, to_json)
 from .fly import DAY_OPTIONS, day_options, site_options
 
@@ -40,11 +40,13 @@ def add_flight_margins(result, rail: float, cg, design, atmosphere):
 @mach_option(0.3, "Mach number for the fin lift slope and CP (0–3; subsonic, transonic or supersonic).")
 @click.option("--cg", "cg_text", metavar="X", help='Measured balance point from the nose tip, e.g. "221 mm" '
               "(a bare number is in the design's length unit).")
-@click.option("--alpha", type=Degrees(0.0, 90.0), metavar="DEG",
-              help="Also give the CP and normal-force coefficient at this angle of attack.")
-@click.option("--min-margin", type=Finite(**SPANS["min_margin"].click), default=1.0, show_default=True,
-              help="The required margin, calibers: below it the verdict is marginal and the analysis no-go.")
-@click.option("--max-margin", type=Finite(**SPANS["max_margin"].click), default=3.0, show_default=True,
+@click.option("--alpha", type=AngleNotRadians(0.0, 90.0), metavar="DEG",
+              help="Also give the CP and normal-force coefficient at this angle of attack, degrees (a bare fraction "
+                   'that reads as radians, 0.26, is warned of: write "0.26 rad" or "15 deg").')
+@click.option("--min-margin", type=Calibers(**SPANS["min_margin"].click), default=1.0, show_default=True,
+              help='The required margin, calibers ("1.5" or "1.5 cal"): below it the verdict is marginal and the '
+                   "analysis no-go.")
+@click.option("--max-margin", type=Calibers(**SPANS["max_margin"].click), default=3.0, show_default=True,
               help="Calibers above which the verdict is overstable.")
 @click.option("--wind-limit", "wind_limit_text", metavar="SPEED", help='The crosswind the rocket must take with the '
               'required margin at rail exit [default: 20 mph, the NFPA 1122 / NAR limit], e.g. "8.9 m/s", '

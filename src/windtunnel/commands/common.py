@@ -4,6 +4,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 from pathlib import Path
 
 import click
@@ -68,6 +69,30 @@ class _WithUnit(Finite):
                 value = units.parse(value, self.kind, self.unit)
             except units.UnitError as exc:
                 self.fail(str(exc), param, ctx)
+        return super().convert(value, param, ctx)
+
+
+class Calibers(Finite):
+    """A stability margin in calibers (body diameters), bare or with its unit ("1.5", "1.5 cal", "1.5 calibers"),
+    as the README and the verdicts say it: "1.5 cal" was "not a valid number". A percentage (OpenRocket shows the
+    margin in % of the length too) or a length is refused naming the unit taken, not read as calibers."""
+    name = "number"
+    UNITS = ("cal", "cals", "caliber", "calibers", "calibre", "calibres")
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, str):
+            text = value.strip()
+            # (a comma decimal, "1,5 cal", is left to click's refusal, which says to write 1.5)
+            number = re.fullmatch(r"([-+]?[\d.,]+(?:[eE][-+]?\d+)?)\s*([^\d\s.,].*)", text)
+            unit = number.group(2).strip().rstrip(".").lower() if number else ""
+            if number and unit in self.UNITS:
+                value = number.group(1)
+            elif number and unit == "%":
+                self.fail(f"{value!r} is a percentage of the rocket's length (OpenRocket shows both); the margin here "
+                          f"is in calibers (body diameters): give it in calibers, such as \"1.5 cal\"", param, ctx)
+            elif number and unit:
+                self.fail(f"{value!r}: the margin is in calibers (body diameters), not {unit!r}: give it in calibers, "
+                          f"such as \"1.5 cal\"", param, ctx)
         return super().convert(value, param, ctx)
 
 
@@ -209,7 +234,8 @@ def input_options(f):
     """The mesh and OpenRocket options of ``windtunnel analyze``, so every input works here too."""
     opts = [
         click.option("--units", type=MeshUnit(), help="Mesh: the file's length unit (\"inches\", \"feet\" too)."),
-        click.option("--axis", type=click.Choice(list(CHOICES["axis"])), help="Mesh: the rocket's long axis."),
+        click.option("--axis", type=click.Choice(list(CHOICES["axis"]), case_sensitive=False),
+                     help="Mesh: the rocket's long axis."),
         click.option("--nose", type=click.Choice(list(CHOICES["nose"])),
                      help="Mesh: the nose is at the + or − end of the axis."),
         click.option("--material", help="Mesh: one material for the whole solid (from the built-in table)."),

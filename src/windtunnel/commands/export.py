@@ -29,6 +29,10 @@ def command(design, output, unit, config):
     suffix = out.suffix.lower()
     if suffix not in MESH_SUFFIXES + (".toml",):
         raise InputError(str(out), "-o", f"unknown output type {suffix!r} (expected .stl, .obj, .ply or .toml)")
+    if suffix == ".toml" and unit != "mm":   # (it was dropped in silence: the file said mm, its user expected inches)
+        raise InputError(str(out), "--units", f"is the unit of a mesh's coordinates (.stl, .obj, .ply); a design "
+                                              f"file is written in mm and g, its [units] saying so: leave out --units "
+                                              f"{unit}")
     rocket = load(design) if config is None else load(design, config=config)
     check_outputs(input_files(design, rocket), o=out)
     if suffix == ".toml":

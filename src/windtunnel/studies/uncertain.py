@@ -96,12 +96,16 @@ def bare_fraction_warning(option: str, spread: str) -> str:
 def fraction(text: str, option: str) -> Normal:
     """``"±2%"`` or ``"±0.02"``: a factor 1 ± σ (a bare spread of 1 or more is read as a percentage)."""
     head, spread = _split(text, option)
-    if head or spread is None:
-        raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\"")
+    if head or spread is None:   # "10%" without its ±: the spread meant, said ("2 ± 1%" has a nominal: none here)
+        given = head.strip() if spread is None else ""
+        meant = f': write "±{given}"' if given.rstrip("%").strip().replace(".", "", 1).isdigit() else ""
+        raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\"{meant}")
     try:
         value = float(spread[:-1]) / 100.0 if spread.endswith("%") else float(spread)
     except ValueError:
-        raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\"") from None
+        advice = units.comma_advice(spread.rstrip("%").strip())   # "±10,5%": a decimal comma
+        raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\""
+                         + (f": {advice}" if advice else "")) from None
     # a bare spread of 1 or more is a percentage ("±1" is 1 %: a 1σ of 100 % is no tolerance), below 1 a fraction
     bare, typed = not spread.endswith("%"), value
     value = value / 100.0 if bare and typed >= 1 else value
