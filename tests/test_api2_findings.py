@@ -108,8 +108,11 @@ def test_pivot_takes_a_sub_degree_release_with_its_unit_and_a_degree_grid_by_alp
     grid = np.linspace(0, 1.5, 16)
     degrees = windtunnel.pivot(rocket, alpha_deg=grid)
     assert degrees.sweep.alpha == pytest.approx(np.radians(grid))
-    assert "α 0–1.5° (16 angles)" in repr(degrees) and "α 0–85.94° (16 angles)" in repr(windtunnel.pivot(
-        rocket, alpha=grid))   # the same numbers as radians: the repr says which was run
+    with pytest.warns(windtunnel.UnitWarning, match=r"alpha \[0, 0.1, .* is read in radians \(0–85.94°\), but "
+                                                   r"reads as degrees too \(0–1.5°\)"):   # (said, as the CLI says it)
+        radians = windtunnel.pivot(rocket, alpha=grid)
+    assert "α 0–1.5° (16 angles)" in repr(degrees) and "α 0–85.94° (16 angles)" in repr(radians)
+    # the same numbers as radians: the repr says which was run
     assert windtunnel.pivot.run(rocket, alpha_deg=list(range(0, 91, 5))).to_dict() == \
         windtunnel.pivot(rocket, alpha=np.radians(np.arange(0.0, 91.0, 5.0))).to_dict()
     with pytest.raises(InputError, match="alpha_deg: give the α grid once"):
@@ -126,11 +129,13 @@ def test_load_mass_and_wall_take_their_unit_and_a_bare_slip_names_both_readings(
     "0.8 mm"); a bare number keeps its meaning (g, mm: a call written so reads as before), and a bare one no rocket
     or print has is refused naming both readings, its hint said as load's argument, not the command's option."""
     mesh = ROOT / "meshes" / "alpha.stl"
-    grams = windtunnel.load(mesh, mass=45)
+    with pytest.warns(windtunnel.UnitWarning, match=r'a bare mass=45 is read in g \(45 g\).*write mass="45 g"'):
+        grams = windtunnel.load(mesh, mass=45)
     for same in ("45 g", "0.045 kg", "45 grams"):
         assert windtunnel.load(mesh, mass=same).masses[0].mass == pytest.approx(grams.masses[0].mass)
     assert grams.masses[0].mass == pytest.approx(0.045)
-    shell = windtunnel.load(mesh, wall=0.8)
+    with pytest.warns(windtunnel.UnitWarning, match=r'a bare wall=0.8 is read in mm \(0.8 mm\)'):
+        shell = windtunnel.load(mesh, wall=0.8)
     assert windtunnel.analyze(windtunnel.load(mesh, wall="0.8 mm")).launch.mass == \
         pytest.approx(windtunnel.analyze(shell).launch.mass)
     with pytest.raises(InputError) as refused:

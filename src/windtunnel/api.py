@@ -61,6 +61,13 @@ def load(path, **options):
         refuse_implausible(rocket, str(path), "units" in options)
     except InputError as exc:
         raise InputError(exc.file, _ARGUMENTS.get(exc.field, exc.field), _as_arguments(exc.message)) from None
+    for field, unit, si in (("mass", "g", "kg"), ("wall", "mm", "m")):   # read as before, but said (the rest is SI)
+        value = options.get(field)
+        if isinstance(value, Real) and not isinstance(value, bool):
+            from .api_args import unit_warning
+            unit_warning(f'load: a bare {field}={value:g} is read in {unit} ({value:g} {unit}), as --{field} reads it, '
+                         f'where the rest of the API is SI ({si}): write {field}="{value:g} {unit}" to keep it, or '
+                         f'{field}="{value:g} {si}" if that was meant')
     return rocket
 
 
@@ -140,6 +147,11 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
         from .inputs.mesh.construction import measured
         rocket = measured(rocket, cg, str(rocket.source or ""), "cg")
     alpha = None if alpha is None else number(alpha, "alpha", "alpha", "an angle of attack in degrees")
+    from .units import bare_radians
+    if alpha is not None and bare_radians(alpha, math.pi / 2):   # as analyze --alpha 0.26 says it
+        from .api_args import unit_warning
+        unit_warning(f"alpha={alpha:g} is read in degrees, as analyze --alpha reads it, but reads as radians too "
+                     f"({alpha:g} rad = {math.degrees(alpha):.4g}°): for that give alpha={math.degrees(alpha):.3g}")
     return analyze_rocket(rocket, mach=mach, cg=cg, alpha=alpha,
                           thresholds=Thresholds() if thresholds is None else held(thresholds))
 

@@ -26,6 +26,39 @@ def balance(value, rocket, field: str = "cg", fore: float = 0.1) -> float:
         raise InputError("", field, said) from None
 
 
+def unit_warning(message: str) -> None:
+    """``message`` as a ``UnitWarning`` at the caller's own line, the first outside windtunnel (Python's default filter
+    then shows it once there, not once a loop)."""
+    import os
+    import sys
+    import warnings
+    from .errors import UnitWarning
+    here, frame, level = os.path.dirname(os.path.abspath(__file__)), sys._getframe(1), 2
+    while frame is not None and os.path.abspath(frame.f_code.co_filename).startswith(here + os.sep):
+        frame, level = frame.f_back, level + 1
+    warnings.warn(message, UnitWarning, stacklevel=level)
+
+
+def site_kelvin(value, field: str) -> float:
+    """``Atmosphere.at_site``'s ground temperature in K: a number in kelvin, as it takes one, if it is a launch day's
+    (a bare 30 was flown as 30 K, air 10 times as dense); one that is not refused naming the readings that are (30 is
+    30 °C or 30 °F), as ``Atmosphere(temperature=…)`` refuses a bare number; a string with its unit read as there."""
+    from . import limits
+    if isinstance(value, str):
+        return ground_temperature(value, field)
+    value = real(value, field, 'a temperature in kelvin, or one with its unit ("30 C")')
+    site = limits.RANGES["site_temperature"]
+    if not math.isfinite(value):
+        raise InputError("", field, f"must be a finite number of kelvin (got {value!r})")
+    if site.low <= value - 273.15 <= site.high:
+        return float(value)
+    readings = [f'"{value:g} {u}" ({c:.0f} °C)' for u in ("C", "F")
+                if site.low <= (c := limits.TEMPERATURE_UNITS[u.lower()](value)) <= site.high]
+    said = f"; give {' or '.join(readings)}" if readings else ""
+    raise InputError("", field, f"{value:g} K is {value - 273.15:.0f} °C, no launch day's ({site.low:g} to "
+                                f"{site.high:g} °C){said}")
+
+
 def real(value, field: str, what: str = "a number in SI units"):
     """``value`` if it is a number; a string is refused, not read (a bare number on the command line is in the
     design's unit, here it is SI: "2" is no rail length), as a bool is."""
@@ -190,7 +223,12 @@ def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_
     if alpha_deg is not None:
         if alpha is not None:
             raise InputError("", "alpha_deg", "give the α grid once: alpha in radians or alpha_deg in degrees")
-        alpha = np.radians(_numbers(alpha_deg, "alpha_deg", "angles of attack in degrees"))
+        degrees = _numbers(alpha_deg, "alpha_deg", "angles of attack in degrees")
+        alpha = np.radians(degrees)
+        from .units import radian_end
+        if radian_end(degrees[-1]):   # (its name says degrees: only a grid ending at π/2, π or 2π is asked)
+            unit_warning(f"alpha_deg ends at {degrees[-1]:g}°, which reads as radians ({math.degrees(degrees[-1]):.4g}"
+                         f"°): for a grid in radians give it as alpha")
         if alpha.size < 2 or alpha[0] != 0 or np.any(np.diff(alpha) <= 0) or alpha[-1] > math.pi / 2 + 1e-12:
             raise InputError("", "alpha_deg", "the α grid rises from 0 (the released state each pivot starts from) "
                                               "to at most 90°, as --alpha 0:STOP:STEP")
@@ -208,6 +246,7 @@ def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_
             raise InputError("", "alpha", "the α grid rises from 0 (the released state each pivot starts from) to "
                                           f"at most π/2 rad (90°), as --alpha 0:STOP:STEP; alpha is in radians (in "
                                           f"degrees: alpha_deg){reads}")
+        _grid_reads_as_degrees(alpha)
     if alpha is not None:
         limits.check_count("alpha_angles", alpha.size, "", "alpha_deg" if alpha_deg is not None else "alpha")
     if isinstance(pivots, Integral) and not isinstance(pivots, bool):
@@ -230,6 +269,21 @@ def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_
     if not displacements:
         raise InputError("", "displacements", "expected at least one angle in degrees, such as (15, 90)")
     return alpha, pivots, displacements
+
+
+def _grid_reads_as_degrees(alpha) -> None:
+    """A ``UnitWarning`` where an α grid in radians (``alpha``) reads as degrees as readily: every angle a round
+    hundredth below π/2 (numpy.linspace(0, 1.5, 16): 0–86°, or the 0–1.5° of --alpha 0:1.5:0.1?), its end no π/2.
+    A grid made in radians (np.radians(range(0, 91, 5)), np.linspace(0, np.pi / 2, 16)) is not so round."""
+    import numpy as np
+    from .units import radian_end
+    round_hundredths = np.allclose(alpha * 100, np.round(alpha * 100), rtol=0, atol=1e-9)
+    if alpha.size < 2 or not round_hundredths or radian_end(alpha[-1]) or not 0 < alpha[-1] <= math.pi / 2:
+        return
+    said = values_said(alpha[:6]).rstrip("]") + (", …]" if alpha.size > 6 else "]")
+    unit_warning(f"alpha {said} is read in radians (0–{math.degrees(alpha[-1]):.4g}°), but reads as degrees too "
+                 f"(0–{alpha[-1]:g}°): for degrees give alpha_deg={said} (radians meant: a grid ending at "
+                 f"numpy.pi / 2 is not asked, or filter windtunnel.UnitWarning)")
 
 
 def release(value, field: str) -> float:

@@ -37,6 +37,11 @@ class InputError(Exception):
         return ": ".join(printable(p, limit) for p, limit in parts)
 
 
+class UnitWarning(UserWarning):
+    """A number of the Python API read in one unit where the caller may have meant another (a bare mass read in
+    grams, an α grid in radians that reads as degrees too): what it was read as, and how to say the other."""
+
+
 class NotCovered(ValueError):
     """A case the methods here do not cover (fins too stubby for a fin CP at that Mach, a staging event not
     flown): said as the reason a result is not given, never guessed."""

@@ -185,10 +185,12 @@ class Atmosphere:
 
     @classmethod
     def at_site(cls, altitude: float = 0.0, temperature: float | None = None) -> "Atmosphere":
-        """A site at ``altitude`` m with a measured ground ``temperature`` (K; None: the standard day)."""
+        """A site at ``altitude`` m with a measured ground ``temperature`` (K, or with its unit, "30 C"; None: the
+        standard day); one no launch day has is refused (``api_args.site_kelvin``: a bare 30 flew as 30 K)."""
         if temperature is None:
             return cls(altitude, 0.0)
-        return cls(altitude, temperature - standard(altitude)[0])
+        from ..api_args import site_kelvin
+        return cls(altitude, site_kelvin(temperature, "Atmosphere.at_site.temperature") - standard(altitude)[0])
 
     def state(self, height: float) -> State:
         z = self.site_altitude + height
