@@ -56,7 +56,7 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
     _check_count(len(triangles), file)
     if len(triangles) == 0:     # each reader refuses its own empty file; this is the last guard
         raise InputError(file, "", "the file holds no triangles")
-    return _without_duplicates(triangles, warnings), fmt, warnings
+    return _without_needles(_without_duplicates(triangles, warnings), warnings), fmt, warnings
 
 
 TEXT_START = 256   # bytes read first of a mesh over the cap: a text one starts "solid" or "ply" within them
@@ -96,6 +96,20 @@ def _text_over_the_cap(path: Path, file: str) -> None:
         raise InputError(file, "", f"{said}, past the limit too (or more than the {MAX_TRIANGLES:,} triangles "
                                    "read): decimate the mesh in the CAD tool")
     raise InputError(file, "", f"{said}, which would be read: export it as binary STL")
+
+
+def _without_needles(triangles: np.ndarray, warnings: list[str]) -> np.ndarray:
+    """The triangles with those two of whose corners are the same point dropped, and a warning. Such a needle
+    (a, b, b) has no area and no volume, and its own edges a-b and b-a pair with each other, so it closes nothing and
+    opens nothing; but it shared no edge with the rest, so each was a shell of its own: 2,006 of them written into
+    dom_rocket_seated (an exporter's poles and seams) refused it as "1,926 separate shells"."""
+    t = triangles
+    needle = (t[:, 0] == t[:, 1]).all(axis=1) | (t[:, 1] == t[:, 2]).all(axis=1) | (t[:, 2] == t[:, 0]).all(axis=1)
+    if not needle.any() or needle.all():
+        return triangles
+    warnings.append(f"{int(np.count_nonzero(needle)):,} triangles with two corners at the same point (no area) "
+                    "were dropped")
+    return triangles[~needle]
 
 
 def _without_duplicates(triangles: np.ndarray, warnings: list[str]) -> np.ndarray:
