@@ -512,7 +512,7 @@ def _socket_gap(rays, rec: Recognition, touching: float, waist: float) -> tuple[
         station = np.searchsorted(x_body, rows[:, 1], side="right").clip(0, last)
         joint = (np.hypot(y, z) < rec.radius[station]) & (rows[:, 1] <= hi + touching) \
             & (rows[:, 1] + rows[:, 0] >= lo - touching)
-        if not joint.any():
+        if not joint.any() or _sunk_all_round(rays, a, b, touching):
             continue
         sector = np.floor((np.arctan2(z[joint], y[joint]) + math.pi) / (math.pi / 6)).astype(int) % 12
         closest = np.full(12, np.inf)
@@ -523,6 +523,21 @@ def _socket_gap(rays, rec: Recognition, touching: float, waist: float) -> tuple[
             near = joint & (rows[:, 0] >= gap - touching) & (rows[:, 0] <= gap + touching)
             found.append((float(np.median(rows[near, 1])), gap))
     return min(found) if found else None
+
+
+def _sunk_all_round(rays, a: int, b: int, touching: float) -> bool:
+    """Whether shells ``a`` and ``b`` both enclose more than ``touching`` along the axis in 9 of the 12 sectors round
+    it: one's end pushed too far into the other, not pulled off it (whatever air its end then opens inside the
+    other). dom_rocket_seated's fin can pushed 3 mm further onto the fuselage, the tube's end through the can's thin
+    ledge into the can's cavity, read "10 mm of air … hidden in its socket", exploded, where the two shared 2 mm of
+    solid all round; pulled off, or seated, they share none."""
+    own_a, length = rays.runs(np.where(rays.shell == a, rays.step, 0))
+    own_b, _ = rays.runs(np.where(rays.shell == b, rays.step, 0))
+    both = (own_a >= 1) & (own_b >= 1)
+    deep = np.zeros(int(rays.ray.max(initial=0)) + 1)
+    np.add.at(deep, rays.ray[both], length[both])
+    y, z = rays.across(np.flatnonzero(deep > touching)).T
+    return len(np.unique(np.floor((np.arctan2(z, y) + math.pi) / (math.pi / 6)).astype(int) % 12)) >= 9
 
 
 def _faces_apart(rows: np.ndarray, y: np.ndarray, z: np.ndarray, inner: np.ndarray, joint: np.ndarray,
