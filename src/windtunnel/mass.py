@@ -213,6 +213,15 @@ def at_time(rocket: Rocket, t: float | None = None, parts: list[Part] | None = N
     return combine(parts + ([motor] if motor else []))
 
 
+def mass_and_cg(rocket: Rocket, t: float | None = None, parts: list[Part] | None = None) -> tuple[float, float]:
+    """(mass, CG) of ``at_time(rocket, t, parts)``, the same numbers by its first moments summed in its order, without
+    the pitch inertia it sums besides (a rail exit asks the CG alone, for a sweep's every variant)."""
+    parts = structure_parts(rocket) if parts is None else parts
+    motor = motor_part(rocket, t)
+    mass, moment = _first_moments([p for p in parts if p.mass > 0] + ([motor] if motor and motor.mass > 0 else []))
+    return (mass, moment / mass) if mass > 0 else (0.0, math.nan)
+
+
 def measured_cg(launch_cg: float, launch: MassProperties, mass_now, cg_now):
     """The CG some time into the burn (``mass_now``, ``cg_now``: the parts' computed figures then; arrays alike) of a
     rocket balanced at ``launch_cg`` at launch against the ``launch`` the parts give: the motor sits where its mount

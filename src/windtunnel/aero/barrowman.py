@@ -143,6 +143,8 @@ def lift_not_covered(rocket: Rocket, mach: float) -> str | None:
 def fin_lift_not_covered(rocket: Rocket, mach: float) -> str | None:
     """Why no fin set's supersonic lift of ``rocket`` (pods' too) is covered at ``mach`` (supersonic.lift_not_covered),
     the first found, or None."""
+    if not mach > 1.0:   # (supersonic.lift_not_covered's own first test: none of them is, up to Mach 1)
+        return None
     sets = list(rocket.fins) + [fins for pod in rocket.pods for fins in pod.fins]
     return next((f"'{f.name}': {why}" for f in sets
                  for why in (supersonic.lift_not_covered(mach, _aspect_ratio(geometry.fin_planform(f))),) if why),

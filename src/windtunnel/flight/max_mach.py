@@ -134,7 +134,9 @@ def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None =
     """(max-Mach point, max-q point) of the samples given (the ascent); ``parts`` as for ``cg_at``."""
     args = (t, mach, speed, altitude, q, launch_cg, parts)
     fastest, hardest = int(mach.argmax()), int(q.argmax())   # (np.argmax: the same, through a wrapper)
-    why = next((w for w in (lift_not_covered(rocket, float(mach[i])) for i in (fastest, hardest)) if w), None)
+    # (one sample both: its Mach asked once)
+    why = next((w for w in (lift_not_covered(rocket, float(mach[i])) for i in {fastest: None, hardest: None}) if w),
+               None)
     if why:   # (as a fin CP not covered there: the margin is not assessed)
         raise NotCovered(why)
     at_mach = _point(rocket, "max Mach", fastest, *args)

@@ -291,10 +291,9 @@ def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_c
     d, mach = _drag_at(v, speed, y[1])
     m = v.mass(t)
     accel = (v.thrust(t) - d) / m - G0 * uz
-    props = mass.at_time(rocket, t, v.parts)
-    cg = props.cg
+    total, cg = mass.mass_and_cg(rocket, t, v.parts)
     if launch_cg is not None:
-        cg = mass.measured_cg(launch_cg, mass.at_time(rocket, None, v.parts), props.mass, props.cg)
+        cg = mass.measured_cg(launch_cg, mass.at_time(rocket, None, v.parts), total, cg)
     cp = barrowman_cp(rocket, mach)
     return RailExit(time=t, speed=speed, acceleration=accel, mach=mach, mass=m, cg=cg, cp=cp,
                     margin_calibers=(cp - cg) / rocket.reference_diameter)
