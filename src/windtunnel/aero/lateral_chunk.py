@@ -105,21 +105,28 @@ def _lateral_areas(members) -> list:
     """``lateral_area`` of each of ``members`` (rockets alike), None where it is left to be worked out alone."""
     group = _Group(members)
     shadows = _Shadows(group)
-    rolls = _settable(group, shadows, _search(group, shadows))
+    rolls = _settable(group, shadows, *_search(group, shadows))
     moments = _moments(group, rolls)
     return [None if m is None else lateral.LateralArea(centroid=float(m[1]), area=float(m[0]), roll_angle=roll,
                                                         rocket=rocket)
             for rocket, roll, m in zip(members, rolls, moments)]
 
 
-def _settable(group: _Group, shadows: "_Shadows", found: list) -> list:
+def _settable(group: _Group, shadows: "_Shadows", found: list, first: tuple) -> list:
     """``lateral.settable_roll`` of each rocket's roll ``found`` (None: not found), the centroids at every rocket's
-    candidates worked out together."""
+    candidates worked out together; ``first``: the search's first round's (rolls, centroids) of every rocket, whose
+    centroids at the very rolls asked are taken as they are (the same numbers: each (rocket, roll)'s is worked
+    out alone, whatever else is worked out with it)."""
     rows = [i for i, roll in enumerate(found) if roll is not None and roll != 0.0]
     if not rows:
         return found
     asked = {i: np.array([found[i], *lateral.settable_candidates(group.members[i])]) for i in rows}
-    values = dict(zip(rows, shadows.at(rows, [asked[i] for i in rows])))
+    rolls, centroids = first[0][rows], first[1][rows]
+    match = rolls[:, :, None] == np.array([asked[i] for i in rows])[:, None, :]   # (rows, first rolls, asked)
+    taken = centroids[np.arange(len(rows))[:, None], match.argmax(axis=1)]
+    values = {i: taken[k] for k, i in enumerate(rows) if match[k].any(axis=0).all()}
+    left = [i for i in rows if i not in values]
+    values.update(zip(left, shadows.at(left, [asked[i] for i in left]) if left else ()))
     out = list(found)
     for i in rows:
         out[i] = lateral.settable_roll(group.members[i], found[i], lambda at, i=i: values[i])
@@ -402,15 +409,15 @@ def _past_root(terms: np.ndarray, greatest: np.ndarray, past: np.ndarray) -> np.
     return (np.fmax.reduce(np.where(past, terms, -np.inf), axis=-1) == greatest).all(axis=1)
 
 
-def _search(group: _Group, shadows: _Shadows) -> list:
-    """``lateral.search_roll`` of each rocket of the group, the searches run side by side: each round, the
-    centroids at the rolls every search asks for worked out together. The first round's test
-    (``roll_search.searching``'s), whether the least centroid is at a corner, which ends most searches, is made
-    for them all at once, ``roll_search.first_lowest`` row by row."""
+def _search(group: _Group, shadows: _Shadows) -> tuple[list, tuple]:
+    """(``lateral.search_roll`` of each rocket of the group, the first round's (rolls, centroids) of every rocket),
+    the searches run side by side: each round, the centroids at the rolls every search asks for worked out
+    together. The first round's test (``roll_search.searching``'s), whether the least centroid is at a corner,
+    which ends most searches, is made for them all at once, ``roll_search.first_lowest`` row by row."""
     found = [None] * len(group.members)
     rolls, counts, corners = _first_rolls(group)
     rows = np.arange(len(group.members))
-    values = shadows.at_rows(rows, rolls[rows])   # each row padded with its last roll's centroid
+    values = first = shadows.at_rows(rows, rolls[rows])   # each row padded with its last roll's centroid
     lengths = np.array([group.members[i].length for i in rows])
     best = (values <= (values.min(axis=1) + 1e-12 * lengths)[:, None]).argmax(axis=1)
     at_best = rolls[rows, best]
@@ -437,7 +444,7 @@ def _search(group: _Group, shadows: _Shadows) -> list:
                 asked[i] = searches[i].send(values)
             except StopIteration as done:
                 found[i] = done.value
-    return found
+    return found, (rolls, first)
 
 
 def _first_rolls(group: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
