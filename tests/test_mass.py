@@ -1,5 +1,6 @@
 """Mass properties of simple solids against hand calculations."""
 import math
+from pathlib import Path
 
 import pytest
 
@@ -171,3 +172,19 @@ def test_parts_kept_by_value_are_each_components_own():
     mass._mass_part.cache_clear()
     fresh = mass._structure_parts(twin)
     assert [(p.mass, p.cg, p.inertia) for p in fresh] == [(p.mass, p.cg, p.inertia) for p in twins]
+
+
+EXAMPLES = sorted((Path(__file__).parent.parent / "examples").glob("*.toml"))
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
+def test_mass_and_cg_is_at_time_s_mass_and_cg_to_the_bit(path):
+    """The rail exit's CG (mass.mass_and_cg, its first moments alone) is the whole mass properties' (at_time's
+    combine) exactly, at launch, through the burn and after it."""
+    from windtunnel.inputs import design
+    r = design.load(path)
+    for t in (None, 0.0, 0.013, 0.1, 0.37, 1.0, 2.5, 100.0):
+        whole = mass.at_time(r, t)
+        total, cg = mass.mass_and_cg(r, t)
+        assert total == whole.mass
+        assert cg == whole.cg or (math.isnan(cg) and math.isnan(whole.cg))

@@ -135,8 +135,8 @@ def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None =
     args = (t, mach, speed, altitude, q, launch_cg, parts)
     fastest, hardest = int(mach.argmax()), int(q.argmax())   # (np.argmax: the same, through a wrapper)
     # (one sample both: its Mach asked once)
-    why = next((w for w in (lift_not_covered(rocket, float(mach[i])) for i in {fastest: None, hardest: None}) if w),
-               None)
+    why = next((w for w in (lift_not_covered(rocket, float(mach[i])) for i in dict.fromkeys((fastest, hardest)))
+                if w), None)
     if why:   # (as a fin CP not covered there: the margin is not assessed)
         raise NotCovered(why)
     at_mach = _point(rocket, "max Mach", fastest, *args)
