@@ -65,6 +65,9 @@ from .recovery import _recovery, _unflown_recovery
 from .stages import _spent_stages, upper_ignitions
 
 
+_NOT_FLOWN_NAMES = frozenset(name for name, _ in NOT_FLOWN)
+
+
 def _missing(rocket) -> tuple[str, str]:
     """(value, limit) of the coverage row: what the model lacks, and what it needs. A bare mesh's CG unknown is
     about how it is built, not a part missing ("every part modelled" read as a fault in the shape); a mass missing
@@ -144,7 +147,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     if unflyable and rocket.motor is not None:
         checks.append(_unflown_recovery(a, unflyable))
     # how it leaves, beside the rail-exit and thrust-to-weight checks
-    after = next((k + 1 for k, c in enumerate(checks) if c.name == "thrust_to_weight"), len(checks))
+    names = [c.name for c in checks]
+    after = names.index("thrust_to_weight") + 1 if "thrust_to_weight" in names else len(checks)
     burning = burning_at_apogee(rocket, flight, staged)
     if burning is not None:   # (a staged design's: its last upper stage's, flown as a single stage's)
         checks.insert(after, Check("burnout", "fail", burning[0], "before apogee", None, None, "", burning[1]))
@@ -183,12 +187,14 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     unassessed = analysis.verdict == "incomplete" or bool(in_flight)
     if unassessed:
         checks.insert(0, Check("coverage", "fail", *_missing(rocket), None, None, "", in_flight or analysis.reason))
-    failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
     # No motor, or one not flown (a mass only assumed: a mesh's CG measured, its weight not), nor its recovery timed:
     # what flies cannot be checked, so no go either.
     # (a check whose words are made when read, Check.said's, never says either: its words are not made for this)
-    not_flown = any((c.name, vars(c).get("value")) in NOT_FLOWN for c in checks)
-    undecided = any(c.undecided for c in checks)
+    failed = not_flown = undecided = False
+    for c in checks:   # (one pass, no generator per flag: a sweep's every variant reads a dozen or more)
+        failed = failed or (c.status == "fail" and c.name != "coverage")
+        not_flown = not_flown or (c.name in _NOT_FLOWN_NAMES and (c.name, c.__dict__.get("value")) in NOT_FLOWN)
+        undecided = undecided or c.undecided
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown or undecided \
         else "go"
     if flight is not None:

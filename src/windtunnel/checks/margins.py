@@ -51,10 +51,13 @@ def _stability(a, rail) -> list[Check]:
     if finite and max(finite)[0] > t.overstable:
         out.append(_overstable(*max(finite), t))
     out.append(_envelope_check(a.envelope, rail))
-    memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter
-               for p in ((a.launch,) if unknown else (a.launch, a.burnout)))
+    memo = min([(a.lateral.centroid - p.cg) / a.rocket.reference_diameter
+                for p in ((a.launch,) if unknown else (a.launch, a.burnout))])
     out.append(_memo_rule(memo))
     return out
+
+
+_AT_SPEED = {"margin_max_mach": "max_mach", "margin_max_q": "max_q"}   # a margin check → its point
 
 
 def _edge_bounded(a, check: Check, stage: bool = False) -> Check:
@@ -64,10 +67,11 @@ def _edge_bounded(a, check: Check, stage: bool = False) -> Check:
     a swept fin at Mach 2 lifting 45 % more than it can read GO at any margin. ``stage``: ``a`` is an upper stage's
     configuration and ``check`` its margin_stage_k, its smallest margin, judged so at its own burn's max Mach and
     max q (a sustainer's supersonic burn passed on strip theory's lift alone)."""
-    names = ("max_mach", "max_q") if stage else \
-        ({"margin_max_mach": "max_mach", "margin_max_q": "max_q"}.get(check.name, ""),)
+    if check.status != "pass" or not (stage or check.name in _AT_SPEED):   # (the launch's, rail exit's, burnout's)
+        return check
+    names = ("max_mach", "max_q") if stage else (_AT_SPEED[check.name],)
     points = [(n, a.extras[n]) for n in names if a.extras.get(n)]
-    if check.status != "pass" or not points:
+    if not points:
         return check
     bounds = [(b, n, p) for n, p in points if (b := edge_bound_margin(a.rocket, p["mach"], p["cg"])) is not None]
     if not bounds or min(b[0] for b, _, _ in bounds) >= a.thresholds.stable:

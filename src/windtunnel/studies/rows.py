@@ -34,11 +34,11 @@ def analysis_row(result) -> dict:
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
             margins[f"at_{key}_margin_cal"] = result.extras[key]["margin_cal"]
-    in_wind = next((c for c in result.checks if c.name == "margin_in_wind"), None)   # (a warning, not the verdict)
+    in_wind, named = _read_checks(result.checks)
     # a multi-stage rocket's upper configurations (checks.with_configurations) are weighed too
-    stages = [c.number for c in result.checks if c.name.startswith("margin_stage") and c.number is not None]
+    stages = [c.number for c in named.get("margin_stage", ()) if c.number is not None]
     row = {"ready": result.ready, "verdict": result.verdict,
-           "failed_checks": check_names(result, "fail"), "warned_checks": check_names(result, "warn"),
+           "failed_checks": " ".join(named["fail"]), "warned_checks": " ".join(named["warn"]),
            "min_margin_cal": min([*margins.values(), *stages]), **margins,
            "cp": result.aero.cp,
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
@@ -68,6 +68,22 @@ def analysis_row(result) -> dict:
     return _plain(row)
 
 
+def _read_checks(checks) -> tuple:
+    """What a row reads of its checks, in one pass (a sweep's every variant has a dozen or more): the first
+    ``margin_in_wind`` (a warning, not the verdict; None: none), and {"fail": the failing checks' names, each once,
+    "warn": the warning ones', "margin_stage": the upper configurations' margin checks}, in the checks' order."""
+    in_wind, named = None, {"fail": {}, "warn": {}}
+    for c in checks:
+        name = c.name
+        if c.status in named:
+            named[c.status][name] = None
+        if name == "margin_in_wind" and in_wind is None:
+            in_wind = c
+        elif name[:12] == "margin_stage":   # (a slice, not a call: startswith)
+            named.setdefault("margin_stage", []).append(c)
+    return in_wind, named
+
+
 def check_names(result, status: str) -> str:
     """The names of the checks of ``result`` (an Analysis from ``assess``) whose status is ``status`` ("fail",
     "warn"), space-separated, each once: a row's ``failed_checks`` and ``warned_checks`` (a check may give several
@@ -89,7 +105,10 @@ def _deg(angle: float | None) -> float | None:
 
 def _plain(row: dict) -> dict:
     """numpy scalars as Python numbers: the row is written as CSV text and JSON as it is."""
-    return {k: v.item() if hasattr(v, "item") else v for k, v in row.items()}
+    return {k: v if type(v) in _PLAIN else v.item() if hasattr(v, "item") else v for k, v in row.items()}
+
+
+_PLAIN = frozenset((float, int, str, bool, type(None)))   # (what a row mostly holds: nothing to ask of them)
 
 
 def failure(exc: BaseException) -> str:
