@@ -57,7 +57,7 @@ def _lug_sizes(rocket: Rocket) -> list[Finding]:
     where the rocket's numbers are a file of the user's (5.9 in an inch file, meant mm: a 150 mm lug on a 25 mm tube,
     read GO in silence)."""
     out, u, typed = [], rocket.length_unit, written_unit(rocket) is not None
-    for g in (g for g in rocket.lugs if g.kind == "lug"):
+    for g in [g for g in rocket.lugs if g.kind == "lug"]:
         wide = 2.0 * body_radius_at(rocket.body, min(max(g.x + g.length / 2, 0.0), rocket.length))
         if wide > 0 and g.outer_diameter > wide:
             fits = fitting_unit(units.to(g.outer_diameter, u), 0.0, 0.5 * wide, exclude=u,

@@ -115,7 +115,7 @@ HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket
 def _launch_kg(rocket: Rocket) -> float:
     """The rocket's mass at lift-off, kg: its structure and its motor."""
     motor = motor_part(rocket, None)
-    return sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+    return sum([p.mass for p in structure_parts(rocket)]) + (motor.mass if motor is not None else 0.0)
 
 
 def outweighing_slip(rocket: Rocket, fits) -> str | None:
@@ -137,7 +137,7 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
     if not parts:
         return []
     total, motor = _launch_kg(rocket), rocket.motor is not None
-    heaviest, bare = max(parts, key=lambda p: p.mass), sum(p.mass for p in parts)
+    heaviest, bare = max(parts, key=lambda p: p.mass), sum([p.mass for p in parts])
     rest = total - heaviest.mass
     if not heaviest.mass > HEAVIEST * rest:
         return []

@@ -53,9 +53,9 @@ def _design_parts(rocket: Rocket) -> list[tuple[str, object, object]]:
     """A design's nose cones, body tubes, transitions, fin sets and tube fin sets: (name, the component, a function
     of a component to its ``mass.Part``), each as the components table names it (kept on the rocket: a review asks
     it four times)."""
-    return kept.on(rocket, "design parts", lambda: (*((s.name, s, body_part) for s in rocket.body),
-                                                    *((f.name, f, fin_part) for f in rocket.fins),
-                                                    *((t.name, t, tube_fin_part) for t in rocket.tube_fins)))
+    return kept.on(rocket, "design parts", lambda: (*[(s.name, s, body_part) for s in rocket.body],
+                                                    *[(f.name, f, fin_part) for f in rocket.fins],
+                                                    *[(t.name, t, tube_fin_part) for t in rocket.tube_fins]))
 
 
 def _with_structure(part, **changed):
@@ -276,7 +276,7 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
     asked alike (``_whole_weighed_parts``), the other reading its material's mass."""
     if rocket.mesh is not None:
         return []
-    structure = sum(p.mass for p in structure_parts(rocket))
+    structure = sum([p.mass for p in structure_parts(rocket)])
     motor = motor_part(rocket, None)
     flown = structure + (motor.mass if motor is not None else 0.0)
     nose = rocket.body[0].x1 if rocket.body and rocket.body[0].kind == "nose" else 0.0

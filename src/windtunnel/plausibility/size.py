@@ -222,7 +222,7 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
     # the design's own masses, without the motor: a motor too big for the rocket is said as such (motor_fit,
     # "reaches ahead of the nose tip"), not as a mass in another unit (a motor file's masses are checked on reading)
     parts = structure_parts(rocket)
-    structure = sum(p.mass for p in parts)
+    structure = sum([p.mass for p in parts])
     density, unit = structure / volume, rocket.mass_unit
     if not density > DENSEST:
         return None

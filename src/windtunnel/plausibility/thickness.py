@@ -131,8 +131,9 @@ def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | Non
     a fin of its root, so it is left to the rocket's size (size_error, units_missing). None: no such slip."""
     usual, thickness = RANGES["usual_fin_thickness"], number * units.LENGTH[unit]
     thick, share = thickness > usual.high, thickness > FIN_SHARE * root_chord
-    stock = any(abs(thickness / s - 1) <= 0.015 for s in FIN_STOCK) and thickness <= FIN_BLOCK * root_chord
-    if not (thick or share) or stock:
+    if not (thick or share):   # (before the stock sizes are searched: most fins are neither)
+        return None
+    if any(abs(thickness / s - 1) <= 0.015 for s in FIN_STOCK) and thickness <= FIN_BLOCK * root_chord:
         return None
     fits = fitting_unit(number, max(usual.low, FIN_THIN * root_chord), min(usual.high, FIN_SHARE * root_chord),
                         exclude=unit, readings=("mm", "cm", "in"))
