@@ -32,13 +32,13 @@ def on(owner, key, make):
     """``make()``, kept on ``owner`` (a frozen value with a ``kept`` dict: ``model.Rocket``) under ``key``: a result
     of a pure function of it that one assessment asks more than once. An owner with no ``kept`` (a stand-in built
     by hand) has it worked out each time. What is kept is shared: keep only what nobody changes."""
-    store = getattr(owner, "kept", None)
-    try:
+    try:   # (the attribute read, not getattr's call: a sweep's every variant asks some sixty)
+        store = owner.kept
         return store[key]
     except KeyError:
         store[key] = value = make()
         return value
-    except TypeError:   # no ``kept``, or a key that cannot be hashed (an array of Machs)
+    except (AttributeError, TypeError):   # no ``kept`` (or None), or a key that cannot be hashed (an array of Machs)
         return make()
 
 
