@@ -133,10 +133,15 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
     rocket where its unit's other readings are not: that unit is the slip to name (a 0.3 oz parachute's
     `mass = 0.3` in an inch file read 300 g, 7 times the rest of a BT-50 kit: a margin of 7.53 cal for 3.04, and
     "use a longer rail or a motor with more thrust")."""
+    total = _launch_kg(rocket)
+    # (no part at all outweighing the rest so, no bare one does: asked first, as most rockets' parts are not)
+    top = max([p.mass for p in structure_parts(rocket)], default=0.0)
+    if not top > HEAVIEST * (total - top):
+        return []
     parts = bare_parts(rocket)
     if not parts:
         return []
-    total, motor = _launch_kg(rocket), rocket.motor is not None
+    motor = rocket.motor is not None
     heaviest, bare = max(parts, key=lambda p: p.mass), sum([p.mass for p in parts])
     rest = total - heaviest.mass
     if not heaviest.mass > HEAVIEST * rest:
