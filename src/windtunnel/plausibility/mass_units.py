@@ -115,7 +115,7 @@ HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket
 def _launch_kg(rocket: Rocket) -> float:
     """The rocket's mass at lift-off, kg: its structure and its motor."""
     motor = motor_part(rocket, None)
-    return sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+    return sum([p.mass for p in structure_parts(rocket)]) + (motor.mass if motor is not None else 0.0)
 
 
 def outweighing_slip(rocket: Rocket, fits) -> str | None:
@@ -133,11 +133,16 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
     rocket where its unit's other readings are not: that unit is the slip to name (a 0.3 oz parachute's
     `mass = 0.3` in an inch file read 300 g, 7 times the rest of a BT-50 kit: a margin of 7.53 cal for 3.04, and
     "use a longer rail or a motor with more thrust")."""
+    total = _launch_kg(rocket)
+    # (no part at all outweighing the rest so, no bare one does: asked first, as most rockets' parts are not)
+    top = max([p.mass for p in structure_parts(rocket)], default=0.0)
+    if not top > HEAVIEST * (total - top):
+        return []
     parts = bare_parts(rocket)
     if not parts:
         return []
-    total, motor = _launch_kg(rocket), rocket.motor is not None
-    heaviest, bare = max(parts, key=lambda p: p.mass), sum(p.mass for p in parts)
+    motor = rocket.motor is not None
+    heaviest, bare = max(parts, key=lambda p: p.mass), sum([p.mass for p in parts])
     rest = total - heaviest.mass
     if not heaviest.mass > HEAVIEST * rest:
         return []
