@@ -2,6 +2,8 @@
 page, on every page of every bundled example, on A4 and Letter; the forum-sized --png figure."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 import windtunnel
@@ -127,6 +129,37 @@ def test_the_mass_chart_keeps_its_axis_labels_above_the_footer():
             [ax] = fig.axes
             low = ax.get_tightbbox(fig.canvas.get_renderer()).y0 / fig.bbox.height   # figure fraction, from below
             assert low >= pages.fy(pages.bottom) - 1e-3, f"from y {start} mm the labels end below the page's bottom"
+
+
+REALMESH = Path("/work/shared/reference/realmesh")
+
+
+@pytest.mark.skipif(not REALMESH.is_dir(), reason="no real meshes here")
+def test_no_bar_label_of_the_mass_chart_runs_under_its_colour_key():
+    """A weighed mesh is one bar, the page's width long: its label "143.0 g (100.0 %)" was printed through the key's
+    "colour" in the lower right (dom_rocket_seated.stl --mass "143 g", the report's page 3). Each label, as drawn,
+    is clear of the key, and the key still names the bar's colour; Alpha's six bars keep their 1.32 × range."""
+    import matplotlib as mpl
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from windtunnel.present.report_components import mass_chart
+    from windtunnel.present.report_layout import Pages
+    for path, options in ((REALMESH / "dom_rocket_seated.stl", {"mass": "143 g"}), (EXAMPLES / "alpha.toml", {})):
+        a = windtunnel.analyze(windtunnel.load(path, **options))
+        with mpl.rc_context(report.STYLE):
+            pages = Pages("a4", "test")
+            pages.new_page("Components")
+            mass_chart(pages, a, a.launch.mass)
+            fig = pages.fig
+            FigureCanvasAgg(fig).draw()
+            r = fig.canvas.get_renderer()
+            [ax] = fig.axes
+            key = ax.get_legend().get_window_extent(r)
+            labels = [t for t in ax.texts if "%" in t.get_text()]
+            assert labels and [t.get_text() for t in labels if t.get_window_extent(r).overlaps(key)] == [], path.name
+            assert "given mass" in [t.get_text() for t in ax.get_legend().get_texts()] or path.suffix == ".toml"
+            if path.suffix == ".toml":
+                assert ax.get_xlim()[1] == pytest.approx(1.32 * max(p.mass for p in a.parts) * 1000)
 
 
 def test_the_two_legends_of_the_angle_of_attack_page_do_not_overlap(monkeypatch):

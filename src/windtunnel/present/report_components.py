@@ -311,8 +311,26 @@ def _mass_key(ax, parts, unlit: bool) -> None:
         colour = BAR_COLOURS.get(p.kind, BAR_COLOURS["body"])
         if words not in said.setdefault(colour, []):
             said[colour].append(words)
-    ax.legend(handles=[Patch(color=c, label=", ".join(w)) for c, w in said.items()], loc="lower right",
-              fontsize=6, frameon=False, handlelength=1.0, title="colour", title_fontsize=6)
+    return ax.legend(handles=[Patch(color=c, label=", ".join(w)) for c, w in said.items()], loc="lower right",
+                     fontsize=6, frameon=False, handlelength=1.0, title="colour", title_fontsize=6)
+
+
+def _clear_of_key(ax, key, labels) -> None:
+    """Widen the mass axis until no bar's value label runs under the colour key in the lower right (a mesh's one
+    bar, "143.0 g (100.0 %)", was printed through "colour"); the key keeps its place on the axes, the bars
+    shorten. Measured as drawn (display pixels), 2 pt clear."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    renderer = FigureCanvasAgg(ax.figure).get_renderer()
+    box, keybox = ax.get_window_extent(renderer), key.get_window_extent(renderer)
+    gap = 2.0 * ax.figure.dpi / 72.0
+    xmax = ax.get_xlim()[1]
+    for label in labels:
+        b = label.get_window_extent(renderer)
+        if b.y1 > keybox.y0 and b.y0 < keybox.y1 and b.x1 > keybox.x0 - gap:
+            room = keybox.x0 - gap - box.x0 - b.width   # pixels left for where the label starts
+            if room > 0:
+                xmax = max(xmax, label.get_position()[0] * box.width / room)
+    ax.set_xlim(0, xmax)
 
 
 def _mass_bars(ax, parts, total: float | None, mu: str, unlit: bool = False) -> None:
@@ -321,14 +339,16 @@ def _mass_bars(ax, parts, total: float | None, mu: str, unlit: bool = False) -> 
     y = np.arange(len(parts))
     values = [units.to(p.mass, mu, "mass") for p in parts]
     ax.barh(y, values, color=[BAR_COLOURS.get(p.kind, BAR_COLOURS["body"]) for p in parts], height=0.7)
-    _mass_key(ax, parts, unlit)
+    key = _mass_key(ax, parts, unlit)
     ax.set_yticks(y, [_bar_label(p.name) for p in parts], fontsize=7)
     ax.invert_yaxis()
     top = max(values)
+    labels = []
     for yi, v, p in zip(y, values, parts):
         share = f" ({100 * p.mass / total:.1f} %)" if total else ""
-        ax.text(v + 0.01 * top, yi, mass_text(p.mass, mu) + share, va="center", fontsize=7)
+        labels.append(ax.text(v + 0.01 * top, yi, mass_text(p.mass, mu) + share, va="center", fontsize=7))
     ax.set_xlim(0, top * 1.32)
+    _clear_of_key(ax, key, labels)
     ax.set_xlabel(f"mass, {mu}")
     for side in ("top", "right"):
         ax.spines[side].set_visible(False)
