@@ -189,8 +189,37 @@ def test_the_mass_breakdowns_colours_have_a_key():
     said = {t.get_text(): h.get_facecolor() for t, h in zip(key.get_texts(), key.legend_handles)}
     assert len(said) == len({BAR_COLOURS[p.kind] for p in parts})   # one entry a colour drawn
     assert said["motor lit at launch"] == matplotlib.colors.to_rgba(BAR_COLOURS["motor"])
-    assert said["given mass (a motor carried unlit too)"] == matplotlib.colors.to_rgba(BAR_COLOURS["mass"])
+    assert said["motor carried unlit, given mass"] == matplotlib.colors.to_rgba(BAR_COLOURS["mass"])
     plt.close(fig)
+
+
+def test_the_mass_breakdowns_key_says_how_each_orange_mass_was_found():
+    """Every orange bar's key read "given mass": an .ork's centering rings, parachute and bulkheads are computed from
+    OpenRocket's material and size (its "mass from" column says so), a solid mesh from its volume, a weighed mesh
+    weighed. The key names each origin drawn, as the components table does, and no other."""
+    import matplotlib.colors
+    import matplotlib.pyplot as plt
+    from windtunnel.present.report_components import BAR_COLOURS, _mass_bars, breakdown, mass_source
+    reference = Path("/work/shared/reference")
+    if not reference.is_dir():
+        pytest.skip("no reference files here")
+    ORK, REALMESH = reference / "openrocket", reference / "realmesh"
+    cases = [(ORK / "a-simple-model-rocket.ork", {}, {"computed mass", "given mass"}),
+             (EXAMPLES / "alpha.toml", {}, {"given mass"})]
+    cases += [(REALMESH / "olx_nose.stl", {"material": "PLA"}, {"computed mass"}),
+              (REALMESH / "dom_rocket_seated.stl", {"mass": "143 g"}, {"weighed mass"})]
+    for path, options, words in cases:
+        rocket = windtunnel.load(path, **options)
+        parts = breakdown(windtunnel.analyze(rocket).parts)
+        fig, ax = plt.subplots()
+        _mass_bars(ax, parts, None, "g")
+        [orange] = [t.get_text() for t, h in zip(ax.get_legend().get_texts(), ax.get_legend().legend_handles)
+                    if h.get_facecolor()[:3] == matplotlib.colors.to_rgb(BAR_COLOURS["mass"])]
+        assert set(orange.split(", ")) == words, (path.name, orange)
+        sources = {mass_source(rocket, p.source) for p in parts if p.kind == "mass"}
+        assert ("computed from its material and size" in sources or "computed from the mesh's volume and density"
+                in sources) == ("computed mass" in words), sources
+        plt.close(fig)
 
 
 def test_a_vertical_flights_apogee_and_landing_marks_do_not_overlap_in_the_ground_track():

@@ -294,23 +294,29 @@ def _bar_label(name: str) -> str:
 # The bars' colours by part kind, and their key's words (a kind not named here: a body's grey, its own name)
 BAR_COLOURS = {"nose": "#90a4ae", "body": "#b0bec5", "transition": "#90a4ae", "fins": "#81c784",
                "mass": "#ffb74d", "motor": "#e57373", "lug": "#ce93d8", "other": "#e0e0e0"}
-BAR_KEY = {"nose": "nose", "body": "body tube", "transition": "transition", "fins": "fins", "mass": "given mass",
+BAR_KEY = {"nose": "nose", "body": "body tube", "transition": "transition", "fins": "fins",
            "motor": "motor lit at launch", "lug": "launch lug", "other": "other parts"}
+# A mass item's words by its ``MassItem.origin`` (an .ork's rings and bulkheads, a mesh's solid: computed, not given)
+MASS_ITEM_KEY = {"given": "given mass", "weighed": "weighed mass", "computed": "computed mass",
+                 "assumed": "assumed mass", "motor": "motor carried unlit"}
 
 
-def _mass_key(ax, parts, unlit: bool) -> None:
+def _mass_key(ax, parts, unlit: bool):
     """The key to the bars' colours, of the kinds drawn, one entry a colour: a stack's booster motor (red) beside
-    its sustainer's, a given mass (orange), read as two kinds of motor with no key. ``unlit``: the rocket carries
-    motors as given masses (``Rocket.unlit_motors``, ``pod_motors``), which the orange entry says."""
+    its sustainer's, a given mass (orange), read as two kinds of motor with no key; the orange entry names how
+    each mass item drawn was found. ``unlit``: the rocket carries motors as masses (``Rocket.unlit_motors``,
+    ``pod_motors``): said where no bar is one (a pod's motors are in its parts' sum)."""
     from matplotlib.patches import Patch
     said: dict[str, list[str]] = {}
     for p in parts:
-        words = BAR_KEY.get(p.kind, p.kind)
-        if p.kind == "mass" and unlit:
-            words = "given mass (a motor carried unlit too)"
+        words = (MASS_ITEM_KEY.get(getattr(p.source, "origin", "given"), "given mass") if p.kind == "mass" else
+                 BAR_KEY.get(p.kind, p.kind))
         colour = BAR_COLOURS.get(p.kind, BAR_COLOURS["body"])
         if words not in said.setdefault(colour, []):
             said[colour].append(words)
+    orange = said.get(BAR_COLOURS["mass"])
+    if unlit and orange and MASS_ITEM_KEY["motor"] not in orange:
+        orange[-1] += " (a motor carried unlit too)"
     return ax.legend(handles=[Patch(color=c, label=", ".join(w)) for c, w in said.items()], loc="lower right",
                      fontsize=6, frameon=False, handlelength=1.0, title="colour", title_fontsize=6)
 
