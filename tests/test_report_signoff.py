@@ -95,10 +95,11 @@ def _without_motor(tmp_path) -> Path:
 
 
 @pytest.mark.parametrize("paper", ["a4", "letter"])
-@pytest.mark.parametrize("design", ["no-motor", "dom_rocket_seated.stl", "epr1_sestava.stl"])
+@pytest.mark.parametrize("design", ["no-motor", "dom_rocket_seated.stl", "epr1_sestava.stl", "rt_demo.stl"])
 def test_a_report_without_a_motor_has_its_sign_off_on_page_1(tmp_path, design, paper):
     """A design without a motor says less on page 1 (one state, fewer checks): the side view moves to the
-    Components page rather than push the sign-off onto a page of its own (it did, on A4)."""
+    Components page rather than push the sign-off onto a page of its own (it did, on A4). rt_demo.stl's side
+    view was sized without the sign-off's one line for remarks: 2 mm short, the block went alone to page 2."""
     if design == "no-motor":
         path = _without_motor(tmp_path)
     else:

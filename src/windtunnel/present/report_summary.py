@@ -74,10 +74,11 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     flown = f", {r.motor_configuration.short()}" if r.configuration_words else ""
     which = (f"{r.name or 'unnamed design'}{printable(flown, 200)}, report of {when:%Y-%m-%d %H:%M} UTC"
              + "".join(f", {_file_text(path)}" for path in sources) + _judged_by(a))
-    # The side view to scale when the page has room for it beside the rest, the sign-off included (its legend
-    # and caption counted), else it opens the Components page.
+    # The side view to scale when the page has room for it beside the rest, the sign-off included with the one
+    # line for remarks it keeps (uncounted, rt_demo.stl's side view pushed it alone onto page 2), its legend and
+    # caption counted, else it opens the Components page.
     rest = (_states_height(pages, a) + _checks_height(pages, a) + _warnings_height(a) + sign_off_height(pages, which)
-            + SIGN_OFF_GAP)
+            + SIGN_OFF_ROW + SIGN_OFF_GAP)
     room = pages.bottom - pages.y - rest - _side_view_extra(pages, a)
     drawn = room >= SIDE_VIEW_MIN
     if drawn:
