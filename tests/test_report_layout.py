@@ -157,7 +157,7 @@ def test_no_bar_label_of_the_mass_chart_runs_under_its_colour_key():
             key = ax.get_legend().get_window_extent(r)
             labels = [t for t in ax.texts if "%" in t.get_text()]
             assert labels and [t.get_text() for t in labels if t.get_window_extent(r).overlaps(key)] == [], path.name
-            assert "given mass" in [t.get_text() for t in ax.get_legend().get_texts()] or path.suffix == ".toml"
+            assert "weighed mass" in [t.get_text() for t in ax.get_legend().get_texts()] or path.suffix == ".toml"
             if path.suffix == ".toml":
                 assert ax.get_xlim()[1] == pytest.approx(1.32 * max(p.mass for p in a.parts) * 1000)
 
