@@ -294,25 +294,49 @@ def _bar_label(name: str) -> str:
 # The bars' colours by part kind, and their key's words (a kind not named here: a body's grey, its own name)
 BAR_COLOURS = {"nose": "#90a4ae", "body": "#b0bec5", "transition": "#90a4ae", "fins": "#81c784",
                "mass": "#ffb74d", "motor": "#e57373", "lug": "#ce93d8", "other": "#e0e0e0"}
-BAR_KEY = {"nose": "nose", "body": "body tube", "transition": "transition", "fins": "fins", "mass": "given mass",
+BAR_KEY = {"nose": "nose", "body": "body tube", "transition": "transition", "fins": "fins",
            "motor": "motor lit at launch", "lug": "launch lug", "other": "other parts"}
+# A mass item's words by its ``MassItem.origin`` (an .ork's rings and bulkheads, a mesh's solid: computed, not given)
+MASS_ITEM_KEY = {"given": "given mass", "weighed": "weighed mass", "computed": "computed mass",
+                 "assumed": "assumed mass", "motor": "motor carried unlit"}
 
 
-def _mass_key(ax, parts, unlit: bool) -> None:
+def _mass_key(ax, parts, unlit: bool):
     """The key to the bars' colours, of the kinds drawn, one entry a colour: a stack's booster motor (red) beside
-    its sustainer's, a given mass (orange), read as two kinds of motor with no key. ``unlit``: the rocket carries
-    motors as given masses (``Rocket.unlit_motors``, ``pod_motors``), which the orange entry says."""
+    its sustainer's, a given mass (orange), read as two kinds of motor with no key; the orange entry names how
+    each mass item drawn was found. ``unlit``: the rocket carries motors as masses (``Rocket.unlit_motors``,
+    ``pod_motors``): said where no bar is one (a pod's motors are in its parts' sum)."""
     from matplotlib.patches import Patch
     said: dict[str, list[str]] = {}
     for p in parts:
-        words = BAR_KEY.get(p.kind, p.kind)
-        if p.kind == "mass" and unlit:
-            words = "given mass (a motor carried unlit too)"
+        words = (MASS_ITEM_KEY.get(getattr(p.source, "origin", "given"), "given mass") if p.kind == "mass" else
+                 BAR_KEY.get(p.kind, p.kind))
         colour = BAR_COLOURS.get(p.kind, BAR_COLOURS["body"])
         if words not in said.setdefault(colour, []):
             said[colour].append(words)
-    ax.legend(handles=[Patch(color=c, label=", ".join(w)) for c, w in said.items()], loc="lower right",
-              fontsize=6, frameon=False, handlelength=1.0, title="colour", title_fontsize=6)
+    orange = said.get(BAR_COLOURS["mass"])
+    if unlit and orange and MASS_ITEM_KEY["motor"] not in orange:
+        orange[-1] += " (a motor carried unlit too)"
+    return ax.legend(handles=[Patch(color=c, label=", ".join(w)) for c, w in said.items()], loc="lower right",
+                     fontsize=6, frameon=False, handlelength=1.0, title="colour", title_fontsize=6)
+
+
+def _clear_of_key(ax, key, labels) -> None:
+    """Widen the mass axis until no bar's value label runs under the colour key in the lower right (a mesh's one
+    bar, "143.0 g (100.0 %)", was printed through "colour"); the key keeps its place on the axes, the bars
+    shorten. Measured as drawn (display pixels), 2 pt clear."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    renderer = FigureCanvasAgg(ax.figure).get_renderer()
+    box, keybox = ax.get_window_extent(renderer), key.get_window_extent(renderer)
+    gap = 2.0 * ax.figure.dpi / 72.0
+    xmax = ax.get_xlim()[1]
+    for label in labels:
+        b = label.get_window_extent(renderer)
+        if b.y1 > keybox.y0 and b.y0 < keybox.y1 and b.x1 > keybox.x0 - gap:
+            room = keybox.x0 - gap - box.x0 - b.width   # pixels left for where the label starts
+            if room > 0:
+                xmax = max(xmax, label.get_position()[0] * box.width / room)
+    ax.set_xlim(0, xmax)
 
 
 def _mass_bars(ax, parts, total: float | None, mu: str, unlit: bool = False) -> None:
@@ -321,14 +345,16 @@ def _mass_bars(ax, parts, total: float | None, mu: str, unlit: bool = False) -> 
     y = np.arange(len(parts))
     values = [units.to(p.mass, mu, "mass") for p in parts]
     ax.barh(y, values, color=[BAR_COLOURS.get(p.kind, BAR_COLOURS["body"]) for p in parts], height=0.7)
-    _mass_key(ax, parts, unlit)
+    key = _mass_key(ax, parts, unlit)
     ax.set_yticks(y, [_bar_label(p.name) for p in parts], fontsize=7)
     ax.invert_yaxis()
     top = max(values)
+    labels = []
     for yi, v, p in zip(y, values, parts):
         share = f" ({100 * p.mass / total:.1f} %)" if total else ""
-        ax.text(v + 0.01 * top, yi, mass_text(p.mass, mu) + share, va="center", fontsize=7)
+        labels.append(ax.text(v + 0.01 * top, yi, mass_text(p.mass, mu) + share, va="center", fontsize=7))
     ax.set_xlim(0, top * 1.32)
+    _clear_of_key(ax, key, labels)
     ax.set_xlabel(f"mass, {mu}")
     for side in ("top", "right"):
         ax.spines[side].set_visible(False)
