@@ -115,7 +115,7 @@ def test_fly_says_analyze_s_parachute_too_large_to_land(tmp_path, run_cli):
     code, out, err = run_cli("fly", path)
     assert code == 0, err
     line = _line(out, "warning: It lands at 0.1 m/s under the parachute")
-    assert "km in a 20 mph wind (" in line and "; a 202.9 mm parachute gives 4.5 m/s (check its size)." in line
+    assert "km in a 20 mph wind (" in line and "; a 202.9 mm parachute would give 4.5 m/s (check its size)." in line
     rate = float(re.search(r"descent rate\s+([0-9.]+) m/s \(eq. 26: ([0-9.]+)\)", out).group(1))
     assert math.isclose(rate, 0.08, abs_tol=0.005)
 

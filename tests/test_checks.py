@@ -323,7 +323,7 @@ def test_a_parachute_ten_times_its_size_warns_of_the_drift(run_cli, write_design
     lifted = 0.5 * u(0.5) + u10 * 10 / (1 + p) * ((top / 10) ** (1 + p) - 0.05 ** (1 + p)) \
         + max(apogee - 274, 0) * u(274)
     assert drift == pytest.approx(lifted / slow["value"] / 1000, abs=0.06)
-    assert f"a {3000 * slow['value'] / 4.5:.4g} mm parachute gives 4.5 m/s" in slow["message"]   # D ∝ 1/V
+    assert f"a {3000 * slow['value'] / 4.5:.4g} mm parachute would give 4.5 m/s" in slow["message"]   # D ∝ 1/V
 
 
 def test_late_ejection_warns_on_delay_and_deployment_speed(run_cli, write_design):
@@ -470,7 +470,7 @@ def test_in_wind_the_recovery_checks_are_that_flights(run_cli):
 
 @pytest.mark.parametrize("diameter, status, words", [
     (30, "fail", 'is its diameter in cm, not the file\'s mm? As "30 cm" it would land at 3.0 m/s'),
-    (150, "warn", "gives 4.5 m/s"),       # too small, but no unit reads it right: the warning as before
+    (150, "warn", "would give 4.5 m/s"),       # too small, but no unit reads it right: the warning as before
     (300, "pass", "under the parachute"),
     # 0.3 (meant 0.3 m): it sinks past Mach 3, so its flight to landing cannot be flown; the recovery checks were
     # left out and it read GO, "every check passes"
@@ -589,7 +589,7 @@ def test_a_dual_deploys_main_for_the_goal_is_sized_beside_its_drogue(run_cli, tm
     _, checks = descent_of(run_cli, tmp_path, alpha_in("mm", "300", dual("100", "110")))
     said = checks["descent_rate"]
     assert said["status"] == "warn" and said["value"] > 6, said
-    goal = re.search(r"an? ([0-9.]+) mm parachute gives 4.5 m/s", said["message"])[1]
+    goal = re.search(r"an? ([0-9.]+) mm parachute would give 4.5 m/s", said["message"])[1]
     _, checks = descent_of(run_cli, tmp_path, alpha_in("mm", "300", dual("100", goal)))
     assert checks["descent_rate"]["value"] == pytest.approx(4.5, abs=0.1)
 
@@ -602,7 +602,7 @@ def test_a_dual_deploys_main_for_the_goal_is_sized_beside_its_drogue(run_cli, tm
     # an inch file's canopy far too small asks as a mm or cm file's does
     ("in", "0.3", "fail", 'is its diameter in m, not the file\'s in? As "0.3 m" it would land at 3.0 m/s'),
     ("in", "1", "fail", 'is its diameter in ft, not the file\'s in? As "1 ft" it would land at 3.0 m/s'),
-    ("in", "3", "warn", "parachute gives 4.5 m/s"),   # 12 m/s: small, and no unit reads it right
+    ("in", "3", "warn", "parachute would give 4.5 m/s"),   # 12 m/s: small, and no unit reads it right
     # 0.3 ft (meant 0.3 m) lands at 10 m/s: feet and metres are near (3.3×), a canopy merely small reads so too
     ("ft", "0.3", "warn", 'is its diameter in m, not the file\'s ft? As "0.3 m" it would land at 3.0 m/s'),
 ])
@@ -639,7 +639,9 @@ def test_a_flight_to_landing_that_cannot_be_flown_is_a_no_go_said():
 
 
 @pytest.mark.parametrize("diameter, status, words", [
-    (60, "warn", "parachute gives 4.5 m/s"),     # 6.6 m/s: small; as 60 in, 2.6 m/s would be further off
+    # 6.6 m/s: small; as 60 in, 2.6 m/s would be further off. The canopy fitted is named as the one it lands
+    # under, the size for 4.5 m/s as one that would give it (an RSO read "a 280 mm parachute gives" as the fitted one)
+    (60, "warn", "m/s under the parachute: a"),
     (30, "fail", 'is its diameter in in, not the file\'s cm? As "30 in"'),   # 13 m/s, as inches 5.2 m/s
     # 9.7 m/s: in inches 3.8 m/s, nearer the goal, but a canopy a little small reads so too (2.54×): a warning
     (40, "warn", 'is its diameter in in, not the file\'s cm? As "40 in"'),
@@ -655,6 +657,9 @@ def test_a_canopy_a_little_small_is_not_called_a_unit_slip(run_cli, tmp_path, di
     code, out, _ = run_cli("analyze", path, "--json")
     check = next(c for c in json.loads(out)["checks"] if c["name"] == "descent_rate")
     assert check["status"] == status and words in check["message"], check["message"]
+    if "under the parachute" in words:   # and the size that would give 4.5 m/s: V ∝ 1/D (memo eq. 26)
+        goal = re.search(r"an? ([0-9.]+) cm parachute would give 4.5 m/s", check["message"])[1]
+        assert float(goal) == pytest.approx(diameter * check["value"] / 4.5, rel=0.005)
 
 
 

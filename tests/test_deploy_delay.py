@@ -150,7 +150,7 @@ def test_a_main_that_never_opens_leaves_the_descent_to_what_did_open(tmp_path):
         flight = fly(rocket, LAUNCH, method="point")
         checks = {c.name: c for c in assess(analyze(rocket)).checks}
         descent = checks["descent_rate"]
-        assert checks["main_opening"].status == "fail" and "parachute gives" not in descent.message
+        assert checks["main_opening"].status == "fail" and "parachute would give" not in descent.message
         assert "main never opens" in descent.message
         assert descent.number == pytest.approx(flight.descent_rate, rel=0.01)   # (the checks' own flight)
         if rocket.drogue is None:

@@ -211,5 +211,5 @@ def test_a_high_site_s_faster_descent_is_not_read_as_a_unit_slip(run_cli):
         doc = json.loads(run_cli("analyze", big, "--site-altitude", site, "--json")[1])
         rates[site] = {c["name"]: c for c in doc["checks"]}["descent_rate"]
     assert rates["2000 m"]["value"] > rates["0"]["value"] > 6
-    assert all("not the file's cm" not in r["message"] and "parachute gives 4.5 m/s" in r["message"]
+    assert all("not the file's cm" not in r["message"] and "parachute would give 4.5 m/s" in r["message"]
                for r in rates.values())

@@ -79,13 +79,14 @@ def _recovery(a, flight, rocket) -> list[Check]:
         out.append(_descent("fail", rate, f"It lands at {landing_text(rate)} m/s, more than twice the "
                                           f"{DESCENT_WARN:g} m/s that damages a model: its "
                                           f"{rocket.recovery.kind} hardly slows it ({_goal_parachute(a, rate)} "
-                                          f"gives {DESCENT_GOAL:g} m/s)."))
+                                          f"would give {DESCENT_GOAL:g} m/s)."))
     elif (high_cd := cd_above_any(rocket.recovery, rate)) is not None:
         # judged at the highest cd a device of its kind has: a cd none has must not pass a landing none would
         out.append(_descent(high_cd[0], rate, high_cd[1]))
     elif rate > DESCENT_WARN:
-        out.append(_descent("warn", rate, lambda: f"It lands at {landing_text(rate)} m/s: {_goal_parachute(a, rate)} "
-                                                  f"gives {DESCENT_GOAL:g} m/s."))
+        out.append(_descent("warn", rate, lambda: f"It lands at {landing_text(rate)} m/s under "
+                                                  f"{_devices(rocket.recovery)}: {_goal_parachute(a, rate)} "
+                                                  f"would give {DESCENT_GOAL:g} m/s."))
     else:
         out.append(_descent("pass", rate,
                             lambda: f"It lands at {landing_text(rate)} m/s under {_devices(rocket.recovery)}."))
