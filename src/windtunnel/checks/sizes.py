@@ -47,7 +47,8 @@ def size_check(rocket, flight, low, site: dict | None, burnout_mass: float) -> C
                  "m/s", f"It lands at {landing_text(rate)} m/s under the parachute: from its "
                  f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a 20 mph wind "
                  f"({profile}); "
-                 f"{_parachute_for(rocket, burnout_mass, site, rate)} would give {DESCENT_GOAL:g} m/s (check its size).",
+                 f"{_parachute_for(rocket, burnout_mass, site, rate)} would give {DESCENT_GOAL:g} m/s "
+                 "(check its size).",
                  "at_least")
 
 
