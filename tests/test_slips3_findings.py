@@ -83,6 +83,16 @@ def test_a_bare_alpha_that_reads_as_radians_is_said_and_taken_as_degrees(tmp_pat
     assert "warning" not in at("--alpha", "15")[1]
 
 
+def test_an_alpha_in_radians_is_said_in_degrees_to_a_hundredth(tmp_path):
+    """--alpha 0.5rad was printed "CP at 28.6479°", every digit of the conversion: the summary gives four figures,
+    the JSON the angle whole (math.degrees(0.5))."""
+    import math
+    text = run_module("analyze", ALPHA, "--alpha", "0.5rad", cwd=tmp_path)
+    data = json.loads(run_module("analyze", ALPHA, "--alpha", "0.5rad", "--json", cwd=tmp_path).stdout)
+    assert data["cp_at_alpha"]["alpha_deg"] == pytest.approx(math.degrees(0.5), rel=1e-12)
+    assert f"CP at {math.degrees(0.5):.2f}°" in text.stdout and "28.6479" not in text.stdout, text.stdout
+
+
 def test_an_alpha_grid_in_radians_that_reads_as_degrees_is_warned_of_and_one_made_in_radians_is_not():
     rocket = windtunnel.load(ALPHA)
     with pytest.warns(windtunnel.UnitWarning, match=r"alpha \[0, 0.1, .*\] is read in radians \(0–85.94°\), but "

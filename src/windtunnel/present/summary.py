@@ -168,7 +168,7 @@ def _tables(a: Analysis) -> list[str]:
             lines.append(f"  {'CP at 90° (high α)':<24}{_fmt(a.extras['cp_high_alpha'], lu, digits=ld):>12}")
         if "cp_at_alpha" in a.extras:
             e = a.extras["cp_at_alpha"]
-            label = f"CP at {e['alpha_deg']:g}°"
+            label = f"CP at {e['alpha_deg']:.4g}°"
             lines.append(f"  {label:<24}{_fmt(e['cp'], lu, digits=ld):>12}   CN {e['cn']:.3f}")
     else:   # the parts' own CPs above are theirs; a whole of what is not all there would read as the rocket's
         lines.append(f"  CP, centre of lateral area: {NOT_ASSESSED} (the model is not of a whole rocket: see the "
