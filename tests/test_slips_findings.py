@@ -129,3 +129,15 @@ def test_an_option_given_three_times_says_so_naming_each(run_cli):
                     "would be dropped in silence)")
     line = refused(run_cli, "batch", ALPHA, "-o", "a\\b.csv", "--output", "b.csv")
     assert "--output: given twice, 'a\\b.csv' and 'b.csv'" in line   # as typed: no backslash doubled
+
+
+def test_a_quantity_given_twice_alike_is_one_value(run_cli, tmp_path):
+    """--wind-limit "20 mph" --wind-limit 20mph was refused as "given twice" with different values: a number and its
+    unit, spaced or not, are one; two quantities that differ (or a path: "a b.csv" is not "ab.csv") still are not."""
+    once = run_cli("analyze", ALPHA, "--json", "--wind-limit", "20 mph")
+    twice = run_cli("analyze", ALPHA, "--json", "--wind-limit", "20 mph", "--wind-limit", "20mph")
+    assert twice[0] == 0 and json.loads(twice[1]) == json.loads(once[1])
+    assert "given twice, '20 mph' and '10 mph'" in refused(run_cli, "analyze", ALPHA, "--wind-limit", "20 mph",
+                                                            "--wind-limit", "10 mph")
+    paths = refused(run_cli, "batch", ALPHA, "-o", str(tmp_path / "a b.csv"), "-o", str(tmp_path / "ab.csv"))
+    assert "given twice, 'a b.csv' and 'ab.csv'" in paths.replace(str(tmp_path) + "/", "")

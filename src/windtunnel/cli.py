@@ -119,9 +119,15 @@ def _as_read(param: click.Option, ctx: click.Context, text: str):
     try:
         value = param.type.convert(text, param, ctx)
         hash(value)
-        return value
     except Exception:   # noqa: BLE001 — a value its type refuses: the command's own parse says why
-        return text.strip()
+        value = text.strip()
+    if isinstance(value, str) and _QUANTITY.fullmatch(value.strip()):   # "20 mph" and "20mph" are one --wind-limit
+        return "".join(value.split())
+    return value
+
+
+# a number and its unit, as a quantity option's text is read later ("20 mph", "8.9 m/s", "10 %"), not a path
+_QUANTITY = re.compile(r"[-+]?\d+(?:\.\d*)?\s*[A-Za-z°%][A-Za-z°%/ ]*")
 
 
 @click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
