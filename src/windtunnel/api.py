@@ -208,9 +208,9 @@ def fly(design, launch=None, method: str = "rigid", **options):
     flight = fly_at()
     # with the warnings the command gives of it (analyze's words: the day's rules, the motor's fit and curve, its
     # own checks, its turn into the wind judged at its most turning roll), from the command's own functions
-    from .commands.fly import _turning_most, _with_findings
-    turned = _turning_most(rocket, launch, flight, fly_at) if "roll" not in options else None
-    flight = _with_findings(rocket, launch, flight, options.get("eject"), turned)[0]
+    from .fly_findings import turning_most_flown, with_findings
+    turned = turning_most_flown(rocket, launch, flight, fly_at) if "roll" not in options else None
+    flight = with_findings(rocket, launch, flight, options.get("eject"), turned)[0]
     return _noted(flight, tilt_note(launch) if given else ())   # the caller's tilt, in degrees too
 
 

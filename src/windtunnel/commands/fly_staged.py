@@ -109,12 +109,12 @@ def _with_motor_findings(phases, staged):
     against its own aft end: plausibility.stage_motor_position), its body check of a plastic part read solid (the
     stack's, with each upper configuration's as analyze names it) and motor_curve findings of each stage's motor (a
     curve in kgf, times out of order, no propellant mass), naming the stage: each phase burns its bottom stage's
-    motor, the last its upper stage's (as single-stage fly says them, commands/fly.py)."""
+    motor, the last its upper stage's (as single-stage fly says them, fly_findings.py)."""
     import dataclasses
 
     from ..configurations import label
+    from ..fly_findings import motor_curve_said, motor_fit_said, solid_shells_said
     from ..plausibility.motor_mount import motor_fit, stage_motor_position
-    from .fly import motor_curve_said, motor_fit_said, solid_shells_said
     names = [p.stage or p.name for p in staged.phases] + [staged.flight_stage or staged.flight_name]
     fits = [*motor_fit(phases[0]), *(f for name, rocket in zip(names[1:], phases[1:])
                                      for f in stage_motor_position(rocket, f"the {name}'s aft end"))]

@@ -145,7 +145,7 @@ def warnings(rocket) -> list[str]:
     and pivot position rests, was said by analyze and not here), then what analyze's checks of the build say of the
     CG the test and its envelope are at: a plastic part read solid (as fly says it: the Alpha III's solid nose gave
     26.3 m/s of crosswind, in silence)."""
-    from .fly import solid_shells_said
+    from ..fly_findings import solid_shells_said
     return list(dict.fromkeys((*rocket.warnings, *solid_shells_said(rocket, of="test"))))
 
 
