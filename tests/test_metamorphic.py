@@ -425,7 +425,8 @@ def test_cp_at_vanishing_alpha_is_barrowmans(name, mach):
     """The CP(α) curve starts at the Barrowman CP: the body-lift term is ∝ sin²α (OpenRocket tech. doc. §3.2.2),
     so it vanishes at α → 0 faster than the linear terms (0.05°: 1e-3 of the length)."""
     rocket = build(data_of(name))
-    a = windtunnel.analyze(rocket, mach=mach, alpha=0.05)
+    with pytest.warns(windtunnel.UnitWarning, match="reads as radians too"):   # (0.05°, as meant: said of the API)
+        a = windtunnel.analyze(rocket, mach=mach, alpha=0.05)
     assert a.extras["cp_at_alpha"]["cp"] == pytest.approx(a.aero.cp, abs=1e-3 * rocket.length)
 
 
