@@ -40,9 +40,9 @@ def test_the_table_shows_the_no_go_of_a_stable_configuration(run_cli):
     # configurations 1 and 2 (the default) are stable on the pad, and go: their CP passes the CG only in a crosswind
     # of 7.3 m/s at the rail's top, 10 m/s at 10 m, above the 20 mph limit (no-go while the rail-top crosswind was
     # weighed against the 10 m limit); the envelope warns of them
-    # (each no-go in its saved simulation's 2 m/s wind, which the row says: commands/saved_wind.py)
-    saved = ["stable", "GO", "—;", "NO-GO", "in", "its", "saved", "simulation's", "wind", "(saved_wind)"]
-    assert rows["1"][-10:] == saved and rows["2"][-10:] == saved
+    # (each no-go in its saved simulation's 2 m/s wind, judged as no --wind is given: saved_wind.py)
+    saved = ["stable", "NO-GO", "saved_wind"]
+    assert rows["1"][-3:] == saved and rows["2"][-3:] == saved
     assert rows["3"][-5:] == ["marginal", "NO-GO", "margin_launch", "margin_rail_exit", "envelope"]
     assert "failed checks" in out.splitlines()[1]
     assert out.splitlines()[-1].endswith("with --config N (it says why a check fails)")

@@ -102,7 +102,7 @@ def test_a_loaded_ork_rocket_is_judged_in_its_saved_wind_as_its_path_is(run_cli)
     rocket = windtunnel.load(path)
     got = windtunnel.assess(rocket).to_dict()
     assert got == windtunnel.assess(path).to_dict()
-    assert got["ready_reason"].startswith("2 warnings, the first: NO-GO in the wind of OpenRocket's saved simulation")
+    assert got["ready_reason"].startswith("Judged in the wind of OpenRocket's saved simulation")
     assert "saved_wind" in [c.name for c in _assessed(windtunnel.analyze(rocket)).checks]   # report(Analysis)'s
     assert "saved_wind" not in [c.name for c in windtunnel.assess(rocket, launch=windtunnel.Launch()).checks]
     simple = ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork"

@@ -124,15 +124,17 @@ def test_overstable_says_what_its_own_flights_show(run_cli, tmp_path):
 def test_the_headline_names_the_wind_it_may_fly_in_first(run_cli):
     """The pods .ork reads GO with two warnings; the headline named a note on how its cockpit fin is modelled,
     not the 1.1 m/s crosswind it may fly in, the one an RSO signs for. Its saved simulation's 2.24 m/s wind, in
-    which it is no-go, comes before either (commands/saved_wind.py)."""
+    which it is no-go, is judged too (no --wind given: saved_wind.py), so it is no-go."""
     pods = ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"   # (a copy of ../shared's)
     data = json.loads(run_cli("analyze", pods, "--json")[1])
     warned = [c["name"] for c in data["checks"] if c["status"] == "warn"]
-    assert data["ready"] == "go" and warned.index("fins") < warned.index("envelope"), warned
-    out = run_cli("analyze", pods)[1]
-    assert f"GO — {len(warned)} warnings, the first: NO-GO in the wind of OpenRocket's saved simulation" in out, out
+    assert data["ready"] == "no-go" and data["ready_reason"].startswith("Judged in the wind of OpenRocket's saved")
     calm = json.loads(run_cli("analyze", pods, "--json", "--wind", "0.5 m/s")[1])   # a wind stated: none saved
     assert "saved_wind" not in [c["name"] for c in calm["checks"]]
+    warned = [c["name"] for c in calm["checks"] if c["status"] == "warn"]
+    assert calm["ready"] == "go" and warned.index("fins") < warned.index("envelope"), warned
+    out = run_cli("analyze", pods, "--wind", "0.5 m/s")[1]
+    assert f"GO — {len(warned)} warnings, the first: Fly only in winds below" in out, out
 
 
 def test_crosswind_against_the_wind_limit(run_cli, write_design):

@@ -19,13 +19,17 @@ def ork_text(path: Path) -> str:
 
 def test_saved_wind_no_go_leads_the_go(run_cli):
     """3D printable nose cone, B6: GO at 1.02 cal in calm air, with a bare "1 warning" that did not say its saved
-    simulation flew in 2 m/s (10 % turbulence), where analyze --wind "2 m/s" --turbulence "10 %" is NO-GO."""
+    simulation flew in 2 m/s (10 % turbulence), where analyze --wind "2 m/s" --turbulence "10 %" is NO-GO. Then a
+    GO (of calm air) whose first warning was that NO-GO; now, no --wind given, the file's wind is judged too: NO-GO
+    (saved_wind.py), and --wind 0 judges calm air alone."""
     code, out, _ = run_cli("analyze", PRINTABLE)
     assert code == 0
     ready = next(line for line in out.splitlines() if line.strip().startswith("ready:"))
-    assert ready.startswith("  ready: GO — 2 warnings, the first: NO-GO in the wind of OpenRocket's saved simulation "
-                            "of this configuration (2 m/s, turbulence 10 %): margin 0.64 cal there")
-    assert '--wind "2 m/s" --turbulence "10 %" judges it in that wind' in ready
+    assert ready.startswith("  ready: NO-GO — Judged in the wind of OpenRocket's saved simulation of this "
+                            "configuration (2 m/s, turbulence 10 %), no --wind given: margin 0.64 cal there")
+    assert "In calm air GO: --wind 0 judges calm air alone" in ready
+    calm = json.loads(run_cli("analyze", PRINTABLE, "--wind", "0", "--json")[1])
+    assert calm["ready"] == "go" and "saved_wind" not in {c["name"] for c in calm["checks"]}
     code, out, _ = run_cli("analyze", PRINTABLE, "--wind", "2 m/s", "--turbulence", "10 %", "--json")
     doc = json.loads(out)
     assert doc["ready"] == "no-go" and "saved_wind" not in {c["name"] for c in doc["checks"]}   # stated: judged
@@ -33,12 +37,12 @@ def test_saved_wind_no_go_leads_the_go(run_cli):
     assert round(flown["value"], 2) == 0.64    # the margin the warning gives
     code, out, _ = run_cli("analyze", PRINTABLE, "--json")
     check = next(c for c in json.loads(out)["checks"] if c["name"] == "saved_wind")
-    assert check["status"] == "warn" and round(check["value"], 2) == 0.64 and check["limit"] == 1.0
+    assert check["status"] == "fail" and round(check["value"], 2) == 0.64 and check["limit"] == 1.0
 
 
 def test_saved_wind_calm_or_all_configs(run_cli, tmp_path):
-    """A file whose simulations flew in calm air is judged as before (no saved_wind); --all-configs marks a GO row
-    that is no-go in its saved wind."""
+    """A file whose simulations flew in calm air is judged as before (no saved_wind); --all-configs gives a row
+    no-go in its saved wind as no-go, naming the saved_wind check."""
     calm = tmp_path / "calm.ork"
     calm.write_text(ork_text(PRINTABLE).replace("<windaverage>2.0</windaverage>", "<windaverage>0.0</windaverage>"),
                     encoding="utf-8")
@@ -46,7 +50,7 @@ def test_saved_wind_calm_or_all_configs(run_cli, tmp_path):
     assert "saved_wind " not in out and "  ready: GO — 1 warning, the first: In the lightest crosswind" in out
     code, out, _ = run_cli("analyze", PRINTABLE, "--all-configs")
     row = next(line for line in out.splitlines() if "[B6-4]" in line)
-    assert row.rstrip().endswith("GO          —; NO-GO in its saved simulation's wind (saved_wind)")
+    assert row.split()[-3:] == ["stable", "NO-GO", "saved_wind"], row
 
 
 SIMPLE = ORK / "a-simple-model-rocket.ork"
@@ -112,11 +116,13 @@ def test_batch_row_carries_the_saved_wind():
     do (a file whose simulations flew in calm air has none: commands/saved_wind.saved_wind, tested above)."""
     from windtunnel.studies.batch import BatchOptions, file_row
     row = file_row(PRINTABLE, None, BatchOptions())
-    assert row["ready"] == "go" and row["warned_checks"].split() == ["envelope", "saved_wind"]
+    assert row["ready"] == "no-go" and row["warned_checks"].split() == ["envelope"], row
+    assert "saved_wind" in row["failed_checks"].split()
 
 
 def test_the_api_assess_of_an_ork_carries_the_saved_wind():
     """windtunnel.assess, "as windtunnel analyze assesses it", left the saved wind out as batch did; a Launch given
     states the day, as --wind does, and is judged alone."""
     import windtunnel
-    assert [c.name for c in windtunnel.assess(PRINTABLE).checks if c.status == "warn"] == ["envelope", "saved_wind"]
+    assessed = windtunnel.assess(PRINTABLE)
+    assert [c.name for c in assessed.checks if c.status == "fail"] == ["saved_wind"] and assessed.ready == "no-go"

@@ -69,16 +69,17 @@ def test_a_main_at_an_altitude_with_no_altitude_opens_at_openrockets_200_m(tmp_p
 def test_a_short_rod_in_the_files_own_simulations_leads_the_ready_line(tmp_path, run_cli):
     """The simple rocket, every saved simulation launched from a 0.3 m rod: a bare GO from the 1 m default (15.8 m/s
     off the rail), the rod one line below the table, a bare go in batch; from its own rod it leaves at 4.6 m/s, NO-GO.
-    Judged from the saved rod too, as in the saved wind: a ``saved_rod`` warning, first in the ready line."""
+    Judged from the saved rod too, as in the saved wind: then a ``saved_rod`` warning, first in the ready line of a
+    GO; now a ``saved_rod`` failure, NO-GO, no --rail given (saved_rod.py)."""
     import windtunnel
     path = _ork(tmp_path, SIMPLE, "rod.ork", lambda t: re.sub(r"<launchrodlength>[^<]*</launchrodlength>",
                                                               "<launchrodlength>0.3</launchrodlength>", t))
     data = json.loads(run_cli("analyze", path, "--json")[1])
     rod = {c["name"]: c for c in data["checks"]}["saved_rod"]
-    assert data["ready"] == "go" and rod["status"] == "warn", data["ready_reason"]
-    assert data["ready_reason"].startswith("3 warnings, the first: NO-GO from the 0.3 m rod of OpenRocket's saved "
-                                           "simulation"), data["ready_reason"]
-    assert '--rail "0.3 m" --wind "2 m/s" --turbulence "10 %" judges it from that rod.' in rod["message"]
+    assert data["ready"] == "no-go" and rod["status"] == "fail", data["ready_reason"]
+    assert data["ready_reason"].startswith("Judged from the 0.3 m rod of OpenRocket's saved simulation of this "
+                                           "configuration (in its wind), no --rail given"), data["ready_reason"]
+    assert 'From a 1 m rail GO: --rail "1 m" judges it from that rail alone.' in rod["message"]
     assert "saved_rod" in [c.name for c in windtunnel.assess(path).checks]   # batch's and the API's assessment
     given = json.loads(run_cli("analyze", path, "--json", "--rail", "0.3 m")[1])
     assert given["ready"] == "no-go" and "saved_rod" not in {c["name"] for c in given["checks"]}

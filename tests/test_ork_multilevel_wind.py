@@ -63,12 +63,12 @@ def test_levels_as_openrocket_interpolates_them():
 
 
 def test_analyze_warns_in_the_saved_multilevel_wind(run_cli, tmp_path):
-    """GO in calm air with no word of the designer's 9.5–12 m/s: now the saved_wind warning leads, in 9.75 m/s."""
+    """GO in calm air with no word of the designer's 9.5–12 m/s: now judged in 9.75 m/s too, the saved_wind check."""
     code, out, _ = run_cli("analyze", _multilevel(tmp_path), "--json")
     doc = json.loads(out)
     check = next(c for c in doc["checks"] if c["name"] == "saved_wind")
-    assert doc["ready"] == "go" and check["status"] == "warn"
-    assert "(9.75 m/s, turbulence 10 %)" in check["message"] and '--wind "9.75 m/s"' in check["message"]
+    assert doc["ready"] == "no-go" and check["status"] == "fail"
+    assert "(9.75 m/s, turbulence 10 %)" in check["message"] and "In calm air GO" in check["message"]
 
 
 def test_saved_runs_in_different_winds_give_the_strongest(tmp_path):

@@ -2,8 +2,8 @@
 than the rail flown (no --rail given: 1 m), the rocket is judged from that rod too. The simple rocket saved with a
 0.3 m rod read a bare GO from the 1 m default (15.8 m/s off the rail), with one line below the table naming the rod;
 from its own rod it leaves at 4.6 m/s and is NO-GO. A rod the designer typed into OpenRocket is the club's
-hardware, as likely the launch day's as the wind its simulation flew in (saved_wind.py): a ``saved_rod`` warning,
-which the ready line puts first (ready_line.WIND_LIMITS), says so with the options that judge it there. A longer
+hardware, as likely the launch day's as the wind its simulation flew in (saved_wind.py): a ``saved_rod`` failure,
+and so no-go, which the ready line gives, says so with the options that judge it from the rail alone. A longer
 saved rod only helps, and stays the note it was (commands/common.ork_launch_notes). A --rail given is the launch
 the user judges: from it alone, the shorter saved rod said in a note (ork_launch_notes), not a warning."""
 from __future__ import annotations
@@ -25,7 +25,7 @@ def saved_rod(design, config, flies: bool, rail_given: bool, rail: float) -> flo
 
 
 def with_saved_rod(result, short, rod: float, rail: float, wind_options: str = ""):
-    """``result`` (from the ``rail`` flown) with the ``saved_rod`` warning where ``short``, the same analysis from
+    """``result`` (from the ``rail`` flown) with the ``saved_rod`` failure, and so no-go, where ``short``, the same analysis from
     the saved ``rod`` (in the saved wind too where there is one: ``wind_options``, as typed), is no-go and ``result``
     is not; ``result`` itself otherwise. Placed after the envelope's check, with the saved wind's."""
     from .analysis import changed
@@ -37,11 +37,10 @@ def with_saved_rod(result, short, rod: float, rail: float, wind_options: str = "
     others = [c.name for c in failed[1:]]
     also = f"; {' and '.join(others)} {'fails' if len(others) == 1 else 'fail'} too" if others else ""
     there = f"{failed[0].name} fails there: {failed[0].message.rstrip('.')}{also}" if failed else headline(short)
-    options = f'--rail "{rod:.4g} m"' + (f" {wind_options}" if wind_options else "")
-    message = (f"NO-GO from the {rod:.3g} m rod of OpenRocket's saved simulation of this configuration"
-               f"{' (in its wind)' if wind_options else ''}: {there}. This {result.ready.upper()} is from a "
-               f"{rail:.3g} m rail; {options} judges it from that rod.")
-    check = Check("saved_rod", "warn", "no-go", f"go from a {rod:.3g} m rod", None, None, "", message)
+    message = (f"Judged from the {rod:.3g} m rod of OpenRocket's saved simulation of this configuration"
+               f"{' (in its wind)' if wind_options else ''}, no --rail given: {there}. From a {rail:.3g} m rail "
+               f"{result.ready.upper()}: --rail \"{rail:.4g} m\" judges it from that rail alone.")
+    check = Check("saved_rod", "fail", "no-go", f"go from a {rod:.3g} m rod", None, None, "", message)
     checks = list(result.checks)
     at = max((i + 1 for i, c in enumerate(checks) if c.name in ("saved_wind", "envelope")), default=len(checks))
-    return changed(result, checks=tuple(checks[:at] + [check] + checks[at:]))
+    return changed(result, checks=tuple(checks[:at] + [check] + checks[at:]), ready="no-go")

@@ -1,9 +1,10 @@
 """An .ork's own wind: where OpenRocket's saved simulation of the configuration flew in wind and the user stated
-none, the analysis is of calm air (the file's simulation settings are not the launch day's, as its rod and site are
-not: commands/common.ork_launch_notes). A rocket GO in calm air but NO-GO in the wind its designer's own simulation
-flew in (the 3D-printable nose cone's B6: GO at 1.02 cal, 0.54 cal in its saved 2 m/s wind) must not read as a bare
-GO: a ``saved_wind`` warning, which the ready line puts first (ready_line.WIND_LIMITS), says so with the margin there
-and the options that judge it in that wind."""
+none, the rocket is judged in calm air and in that wind, the worse governing. The file is the one word on the day
+the tool has, and calm air the least likely day: the pods example read "ready: GO" (of calm air) with its first
+warning "NO-GO in the wind of OpenRocket's saved simulation (2.24 m/s)" and its envelope's "fly only in winds below
+1.5 m/s", and an RSO may read the banner alone. A ``saved_wind`` failure, which the ready line gives, says so with
+the margin there; ``--wind 0`` judges calm air alone, ``--wind`` the day's wind (the day stated, it is the one
+judged)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -44,8 +45,9 @@ def options_text(speed: float, turbulence: float) -> str:
 
 
 def with_saved_wind(result, windy, speed: float, turbulence: float):
-    """``result`` (its calm air's) with the ``saved_wind`` warning where ``windy``, the same analysis in the saved
-    wind, is no-go and ``result`` is not; ``result`` itself otherwise. Placed after the envelope's check."""
+    """``result`` (its calm air's) with the ``saved_wind`` failure, and so no-go, where ``windy``, the same analysis
+    in the saved wind, is no-go and ``result`` is not; ``result`` itself otherwise. Placed after the envelope's
+    check."""
     from .analysis import changed
     from .checks import Check
     from .ready_line import headline
@@ -63,13 +65,14 @@ def with_saved_wind(result, windy, speed: float, turbulence: float):
         there = f"margin {flown.value} there ({flown.limit} required{also})"
     else:
         there = f"{lead.name} fails there: {lead.message.rstrip('.')}{also}"
-    message = (f"NO-GO in the wind of OpenRocket's saved simulation of this configuration ({air}): {there}. This "
-               f"{result.ready.upper()} is of calm air; {options_text(speed, turbulence)} judges it in that wind.")
+    message = (f"Judged in the wind of OpenRocket's saved simulation of this configuration ({air}), no --wind "
+               f"given: {there}. In calm air {result.ready.upper()}: --wind 0 judges calm air alone, --wind the "
+               "day's wind.")
     if lead is flown:
-        check = Check("saved_wind", "warn", flown.value, f"{flown.limit} in {speed:.3g} m/s", flown.number,
+        check = Check("saved_wind", "fail", flown.value, f"{flown.limit} in {speed:.3g} m/s", flown.number,
                       flown.bound, flown.unit, message)
     else:
-        check = Check("saved_wind", "warn", "no-go", f"go in {speed:.3g} m/s", None, None, "", message)
+        check = Check("saved_wind", "fail", "no-go", f"go in {speed:.3g} m/s", None, None, "", message)
     checks = list(result.checks)
     at = next((i + 1 for i, c in enumerate(checks) if c.name == "envelope"), len(checks))
-    return changed(result, checks=tuple(checks[:at] + [check] + checks[at:]))
+    return changed(result, checks=tuple(checks[:at] + [check] + checks[at:]), ready="no-go")

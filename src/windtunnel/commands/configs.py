@@ -46,8 +46,7 @@ def analyze_all(design, inputs, mach, min_margin, max_margin, as_json) -> str:
         lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['launch_mass'] * 1000:>9.1f}"
                      f"{r['launch_cg'] * 1000:>9.1f}{r['launch_margin_cal']:>9.2f}"
                      f"{r['burnout_margin_cal']:>9.2f}  {r['verdict']:<12}{r['ready'].upper():<12}"
-                     f"{r['failed_checks'] or '—'}"
-                     + ("; NO-GO in its saved simulation's wind (saved_wind)" if r["no_go_in_saved_wind"] else ""))
+                     f"{r['failed_checks'] or '—'}")
     lines.append(_footer(rows, "analyse", " (it says why a check fails)"))
     return "\n".join(lines)
 
@@ -73,7 +72,7 @@ def judged_rows(path, configs, inputs, **options) -> list[dict]:
                      "burnout_margin_cal": a.burnout_margin.calibers, "cp": a.aero.cp,
                      "launch_cg": a.launch.cg, "launch_mass": a.launch.mass, "verdict": a.verdict,
                      "ready": a.ready, "failed_checks": check_names(a, "fail"),
-                     # no-go in the wind OpenRocket's saved run flew in, though go here in calm air (saved_wind.py)
+                     # no-go in the wind OpenRocket's saved run flew in, not in calm air (saved_wind.py)
                      "no_go_in_saved_wind": any(c.name == "saved_wind" for c in a.checks)})
     return rows
 

@@ -472,11 +472,12 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, wind_text, sit
             plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
         if as_json:   # (its launch notes, as the text's note lines say them)
             click.echo(staged_cmd.as_json(path, stack, launch, staged, plot_path, cds, in_wind, _launch_said(
-                path, rail_text, site_text, inputs.get("config"), launch, day["angle"], temperature)))
+                path, rail_text, site_text, inputs.get("config"), launch, day["angle"], temperature,
+                wind_text is None)))
         else:
             click.echo(staged_cmd.render(path, stack, launch, staged, plot_path, cds, in_wind))
         if not as_json:
-            _launch_notes(path, rail_text, site_text, inputs, launch, day["angle"], temperature)
+            _launch_notes(path, rail_text, site_text, inputs, launch, day["angle"], temperature, wind_text is None)
         if plot_path and not as_json:
             click.echo(f"  plot written to {plot_path}")
         return
@@ -529,30 +530,40 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, wind_text, sit
                     opening="deployment" if first_delay(rocket) > 0 else "ejection",
                     charge=flight.charge if flight.opens_nothing else charge_event(rocket, flight))
     if as_json:
-        notes = _launch_said(path, rail_text, site_text, inputs.get("config"), launch, day["angle"], temperature)
+        notes = _launch_said(path, rail_text, site_text, inputs.get("config"), launch, day["angle"], temperature,
+                             wind_text is None)
         click.echo(to_json({**_json(rocket, launch, drag, flight, hand, plot_path, in_wind), "notes": notes}))
     else:
         click.echo(render(rocket, launch, drag, flight, hand, in_wind, turned))
-        _launch_notes(path, rail_text, site_text, inputs, launch, day["angle"], temperature)
+        _launch_notes(path, rail_text, site_text, inputs, launch, day["angle"], temperature, wind_text is None)
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
 
 
-def _launch_notes(path, rail_text, site_text, inputs, launch, angle=None, temperature=None) -> None:
+def _launch_notes(path, rail_text, site_text, inputs, launch, angle=None, temperature=None, still=False) -> None:
     """An .ork flown from the default rail, tilt, site or air where its OpenRocket simulation had another: said.
-    ``angle``, ``temperature``: --angle and --temperature as given (None: not given)."""
-    for note in _launch_said(path, rail_text, site_text, inputs.get("config"), launch, angle, temperature):
+    ``angle``, ``temperature``: --angle and --temperature as given (None: not given); ``still``: no --wind given."""
+    for note in _launch_said(path, rail_text, site_text, inputs.get("config"), launch, angle, temperature, still):
         click.echo(f"  note: {note}")
 
 
-def _launch_said(path, rail_text, site_text, config, launch, angle=None, temperature=None) -> list[str]:
-    """Those sentences (common.ork_launch_notes) of configuration ``config`` (None: the one flown)."""
-    from .common import ork_launch_notes
-    return ork_launch_notes(path, config, launch.rail_length if rail_text is None else None,
+def _launch_said(path, rail_text, site_text, config, launch, angle=None, temperature=None, still=False) -> list[str]:
+    """Those sentences (common.ork_launch_notes) of configuration ``config`` (None: the one flown), and, ``still``
+    (no --wind given), the wind its saved simulation flew in where this flight is in still air: the pods' C6 flew
+    "still air" with no word of its 2.24 m/s, where analyze judges it NO-GO there (saved_wind.py)."""
+    from .common import THIS_CONFIGURATION, ork_launch_notes
+    from ..saved_wind import options_text, saved_wind
+    said = ork_launch_notes(path, config, launch.rail_length if rail_text is None else None,
                             launch.atmosphere.site_altitude if site_text is None else None,
                             None if angle is not None else math.degrees(launch.angle),
                             launch.atmosphere.state(0.0).temperature if temperature is None else None,
                             launch.rail_length if rail_text is not None else None)
+    saved = saved_wind(path, config, still and launch.wind.calm, None)
+    if saved is not None:
+        air = f"{saved[0]:.3g} m/s" + (f", turbulence {100 * saved[1]:.0f} %" if saved[1] > 0 else "")
+        said.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} flew in wind ({air}); here still air "
+                    f"({options_text(*saved)} for OpenRocket's; analyze judges it in that wind)")
+    return said
 
 
 def coasted_words(flight, offset: float = 0.0) -> str | None:
