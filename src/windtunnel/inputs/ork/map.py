@@ -21,6 +21,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ... import fin_overlap, limits, mass as mass_mod, pod_place, tube_pod_overlap
+from . import motor_like
 from ...errors import InputError
 from ...flight.ejection import by_charge
 from ...model import AIRFRAME_CG_MISSING, DragOverride, MassItem, Pod, Rocket, open_front
@@ -117,6 +118,7 @@ class Mapper(Reader):
         self.ends = (False, False)          # whether the parts mapped end at the design's nose tip, its tail (build)
         self.stage_labels: list[str] = []   # per stage mapped, how a part's name names it (_label_stages)
         self.shared_names: set[str] = set()   # component names found in more than one stage mapped
+        self.motor_like: list[tuple[str, float]] = []   # (name, kg) of mass components named like a motor
 
     def mass_missing(self, reason: str, motor: str | None = None) -> None:
         """``reason`` in ``incomplete`` and ``mass_only`` (the aerodynamics is whole, the CP stands); ``motor``:
@@ -215,6 +217,8 @@ class Mapper(Reader):
                     chosen[1:last], self.config):
                 self.say(said)
         motor = ork_motor.choose_motor(self, carried=bool(unlit))
+        for said in motor_like.sentences(self.motor_like, motor):
+            self.say(said)
         recovery, drogue, choices = ork_recovery.choose_recovery(self)
         name = (rocket_el.findtext("name") or "OpenRocket design").strip()
         if alone is not None:

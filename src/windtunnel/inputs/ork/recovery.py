@@ -9,6 +9,7 @@ from ... import limits
 from ...errors import InputError
 from ...flight.recovery import streamer_cd
 from ...model import PARACHUTE_CD, MassItem, Recovery
+from .motor_like import named_like_a_motor
 from .read import Frame, name_of
 
 # OpenRocket's DeploymentConfiguration.DeployEvent names, as its files write them
@@ -37,6 +38,8 @@ def mass_component(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, 
         raise m.error(el, "mass", f"must be ≥ 0 (got {1000 * mass:g} g, {mass:g} kg)")
     if mass > limits.RANGES["mass"].high:
         limits.check("mass", mass, m.file, m.field(el, "mass"))
+    if mass > 0 and named_like_a_motor(name_of(el, "")):   # (said beside the motor chosen: motor_like.py)
+        m.motor_like.append((name_of(el, ""), mass))
     return _packed(m, el, frame, name_of(el, "mass"), mass, origin="given")
 
 
