@@ -25,8 +25,8 @@ def _motor_as_mass(text: str) -> str:
     """The wadding made a 24.5 g "Estes C6-5 motor" at the motor's station, as a user models a motor."""
     return (text.replace("<name>Wadding</name>", "<name>Estes C6-5 motor</name>")
             .replace("<mass>0.002</mass>", "<mass>0.0245</mass>")
-            .replace('<axialoffset method="top">0.08</axialoffset>\n                <position type="top">0.08</position>',
-                     '<axialoffset method="top">0.235</axialoffset>\n                <position type="top">0.235</position>'))
+            .replace('<axialoffset method="top">0.08</axialoffset>', '<axialoffset method="top">0.235</axialoffset>')
+            .replace('<position type="top">0.08</position>', '<position type="top">0.235</position>'))
 
 
 @pytest.mark.parametrize("name, like", [("Estes C6-5 motor", True), ("D12-0", True), ("H128W-14", True),

@@ -25,9 +25,10 @@ def saved_rod(design, config, flies: bool, rail_given: bool, rail: float) -> flo
 
 
 def with_saved_rod(result, short, rod: float, rail: float, wind_options: str = ""):
-    """``result`` (from the ``rail`` flown) with the ``saved_rod`` failure, and so no-go, where ``short``, the same analysis from
-    the saved ``rod`` (in the saved wind too where there is one: ``wind_options``, as typed), is no-go and ``result``
-    is not; ``result`` itself otherwise. Placed after the envelope's check, with the saved wind's."""
+    """``result`` (from the ``rail`` flown) with the ``saved_rod`` failure, and so no-go, where ``short``, the
+    same analysis from the saved ``rod`` (in the saved wind too where there is one: ``wind_options``, as typed), is
+    no-go and ``result`` is not; ``result`` itself otherwise. Placed after the envelope's check, with the saved
+    wind's."""
     from .analysis import changed
     from .checks import Check
     from .ready_line import headline

@@ -2,8 +2,8 @@
 users do when a motor is not in OpenRocket's database, or one left in after the real motor went into the mount.
 OpenRocket counts both, and so does windtunnel, so the one the user did not mean is said: beside a motor flown, its
 mass counted twice over (the simple rocket with a 24.5 g "Estes C6-5 motor" beside its C6: 93.8 g and 1.40 cal,
-where the rocket weighs 69.3 g); with none, a mass that flies no thrust, and the --motor the "no motor" line offers
-would count it twice."""
+69.3 g without that mass); with none, a mass that flies no thrust, and the --motor the "no motor" line offers would
+count it twice."""
 from __future__ import annotations
 
 import re
