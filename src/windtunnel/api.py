@@ -257,7 +257,7 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
 
 
 def _in_saved_wind(rocket, assessed, conditions, launch):
-    """``assessed`` (of a Rocket) with analyze's ``saved_wind`` warning where the Rocket is an .ork's that ``load``
+    """``assessed`` (of a Rocket) with analyze's ``saved_wind`` check where the Rocket is an .ork's that ``load``
     read, its file still there, and no launch is given, as its path's: the README's ``assess(load(path))`` of the
     3D-printable example read a bare GO where the path and analyze lead with "NO-GO in the wind of OpenRocket's saved
     simulation" (0.64 cal there), and so did its report."""

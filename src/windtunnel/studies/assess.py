@@ -135,7 +135,7 @@ def assess_file(path, rocket, conditions: Conditions):
 
 
 def with_saved_wind(path, rocket, result, conditions: Conditions, config: str | None = None):
-    """``result`` (``assess_file``'s, of calm air) with analyze's ``saved_wind`` warning: an .ork whose saved
+    """``result`` (``assess_file``'s, of calm air) with analyze's ``saved_wind`` failure: an .ork whose saved
     simulation of the configuration flew in wind, judged in that wind too where the day gives none
     (saved_wind.py). A batch row of the 3D-printable example read a bare go where analyze leads with
     "NO-GO in the wind of OpenRocket's saved simulation" (0.64 cal there). ``config``: the motor configuration whose
@@ -156,7 +156,7 @@ def with_saved_wind(path, rocket, result, conditions: Conditions, config: str | 
 
 
 def with_saved_rod(path, rocket, result, conditions: Conditions):
-    """``result`` (``with_saved_wind``'s) with analyze's ``saved_rod`` warning: an .ork whose saved simulations of
+    """``result`` (``with_saved_wind``'s) with analyze's ``saved_rod`` failure: an .ork whose saved simulations of
     the configuration launched from a rod shorter than the rail assessed, judged from that rod too (in the saved
     wind too, where the day gives none), unless a rail was given (``rail_given``; saved_rod.py)."""
     from ..flight.rail import Launch
