@@ -352,8 +352,13 @@ def test_a_link_to_a_folder_is_said_left_out_not_followed(tmp_path):
 
 def test_an_ork_whose_other_configurations_are_no_go_says_so_in_its_row_and_report(run_cli, tmp_path):
     """The 3D-printable rocket's row and report read `go` for its default B6-4 alone, where analyze --all-configs
-    judges its three C6 configurations NO-GO at 0.86 cal: a signed page that read go for every motor it names."""
-    printable = ORK.parent / "3d-printable-nose-cone-and-fins.ork"
+    judges its three C6 configurations NO-GO at 0.86 cal: a signed page that read go for every motor it names.
+    (Its saved runs' 2 m/s made calm here: in that wind, judged as no --wind is given, the B6 is no-go too.)"""
+    import zipfile
+    with zipfile.ZipFile(ORK.parent / "3d-printable-nose-cone-and-fins.ork") as z:
+        text = z.read(next(n for n in z.namelist() if n.endswith(".ork"))).decode("utf-8")
+    printable = tmp_path / "3d-printable-nose-cone-and-fins.ork"
+    printable.write_text(text.replace("<windaverage>2.0</windaverage>", "<windaverage>0.0</windaverage>"), "utf-8")
     code, out, err = run_cli("analyze", printable, "--all-configs", "--json")
     assert code == 0, err
     judged = json.loads(out)["motor_configurations"]

@@ -21,13 +21,12 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ... import fin_overlap, limits, mass as mass_mod, pod_place, tube_pod_overlap
-from . import motor_like
 from ...errors import InputError
 from ...flight.ejection import by_charge
 from ...model import AIRFRAME_CG_MISSING, DragOverride, MassItem, Pod, Rocket, open_front
 from ...stacking import unlit_motor
 from . import body as ork_body, container as ork_container, fins as ork_fins, motor as ork_motor
-from . import overrides as ork_overrides, parts as ork_parts, recovery as ork_recovery
+from . import motor_like, overrides as ork_overrides, parts as ork_parts, recovery as ork_recovery
 from .body import BODY_TAGS
 from .elements import keep_the_last, name_unread
 from .fins import FIN_TAGS
