@@ -15,6 +15,7 @@ from .aero.barrowman import (Barrowman, barrowman, edge_lift, fin_lift_not_cover
                              single_fin_cn_alpha)
 from .aero.lateral import LateralArea, lateral_area
 from .aero.supersonic import MAX_MACH, SUBSONIC_END, SUPERSONIC_START
+from .close_fins import stations
 from .envelope import Envelope, cp_at_90, envelope
 from .model import Rocket
 from .plain import plain
@@ -433,7 +434,8 @@ def _few_fins(sets, roll: float) -> list[str]:
 def _shared_stations(fins, few) -> list[list]:
     """The stations of ``fins`` (a body's) holding more than one set, one of them of fewer than three fins, and
     three fins or more in all (fewer restore in no plane together either: ``_few_fins`` says so)."""
-    from .close_fins import stations
+    if not few:   # (no set of fewer than three: none to group; a sweep's every variant asks)
+        return []
     return [g for g in stations(fins) if len(g) > 1 and any(f is h for f in few for h in g)
             and sum(f.count for f in g) >= 3]
 

@@ -53,6 +53,8 @@ from ..departure import burning_past_apogee
 from ..envelope import WIND_LIMIT, with_rail_exit
 from ..flight.lighting import ignition_margins
 from ..flight.rail import launch_in, rail_exit_into
+from ..flight.wind import CALM
+from ..gust import rail_top
 from ..lumped import design_of
 from ..ready_line import NOT_FLOWN
 from ..plausibility import review
@@ -209,8 +211,6 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
 def envelope_aloft(rocket, day, rail_length: float) -> tuple:
     """``envelope.with_rail_exit``'s ``aloft`` of an assessment: the day's wind (else one given at 10 m,
     flight/wind.py's default) and the rail's top on its launcher (gust.rail_top)."""
-    from ..flight.wind import CALM
-    from ..gust import rail_top
     given = day is not None and not day.wind.calm
     return day.wind if given else CALM, rail_top(rocket, rail_length, day.angle if day is not None else 0.0)
 

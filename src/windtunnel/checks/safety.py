@@ -8,6 +8,7 @@ from .. import kept
 from ..sided import sided
 from ..analysis import assessed
 from ..flight.atmosphere import G0
+from ..launch_site import launch_site
 from ..plausibility.mass_units import outweighing_slip
 from ..safety_code import LAUNCH_MASS, classify
 from .check import Check, _sentence
@@ -82,7 +83,6 @@ def _launch_site(a, flight) -> list[Check]:
 def launch_site_check(rocket, launch_mass: float | None, flight) -> Check | None:
     """``_launch_site``'s check of the ``rocket`` weighing ``launch_mass`` (kg; None: not known) and its ``flight``
     (None: not flown): analyze's, and fly's where it warns (a landing off the field). None without a motor."""
-    from ..launch_site import launch_site
     found = _class_of(rocket, launch_mass)
     apogee = flight.apogee.altitude if flight is not None else None
     # where it lands, when that is off the pad: in a wind, or off a tilted launcher in still air (a 30° launcher

@@ -80,9 +80,11 @@ def _lug_sizes(rocket: Rocket) -> list[Finding]:
 def _pods(rocket: Rocket) -> list[Finding]:
     """The warnings of where the pods stand (pod_place.py: a ring tail, a pod sunk into the body), for every input;
     the places that leave no margin to judge are the rocket's ``incomplete`` reasons, given by its reader."""
+    if not rocket.pods:
+        return []
     from ..pod_place import places
     return [Finding("body", "warn", p.pod, "beside the body", p.sentence)
-            for p in places(rocket.body, rocket.pods, rocket.length_unit) if not p.incomplete] if rocket.pods else []
+            for p in places(rocket.body, rocket.pods, rocket.length_unit) if not p.incomplete]
 
 
 def _body(rocket: Rocket) -> list[Finding]:

@@ -9,6 +9,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import geometry, kept, units
+from ..close_fins import close_fins
 from ..mass import launch_and_burnout
 from ..model import BodySegment, Rocket, TubeFinSet, body_radius_at, touching_radius
 from ..stability import Thresholds
@@ -55,7 +56,8 @@ def _close_fins(rocket: Rocket) -> list[Finding]:
     plate's lift, with the fin–fin factor of as many evenly spaced fins, where plates so close lift little more than
     one. The truth lies between the sum and the reading of each close group as one fin: where the margin shown
     passes and that reading's does not, which holds is not known (``Finding.undecided``: ready incomplete)."""
-    from ..close_fins import close_fins
+    if len(rocket.fins) < 2 and all(f.offsets is None for f in rocket.fins):   # one evenly spaced set (or none)
+        return []
     out = []
     for found in close_fins(rocket):
         shown, read = _launch_margin(rocket), _launch_margin_at_cg(found.reduced, rocket)
@@ -381,6 +383,8 @@ def _long_tube_fins(rocket: Rocket) -> list[Finding]:
     theory for short rings, which the CP takes (as OpenRocket's), and slender-body theory's 4π r_i² a tube, the
     long-ring limit, which lifts less there. The truth lies between; where the margin shown passes and the slender
     reading's does not, which holds is not known (``Finding.undecided``: ready incomplete)."""
+    if not rocket.tube_fins:   # (none: nothing to read, nor to import for it)
+        return []
     from ..aero import tube_fins as tf
     from ..aero.barrowman import barrowman
     a_ref = rocket.reference_area

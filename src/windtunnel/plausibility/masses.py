@@ -286,15 +286,17 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
         return f"{units.to(kg, grams, 'mass'):.3g} {grams}"
     # (the part as read, as read the other way, what that way is, the component weighed: None for a [[mass]])
     # (an .ork's mass components are parts of OpenRocket's tree, not a pasted table's: its overrides are asked)
-    asked = [(read, replace(read, mass=0.0, inertia=0.0), "without it", None) for m in rocket.masses
-             if m.origin == "given" and m.mass > 0 and m.x >= nose and written_unit(rocket) is not None
+    # (a [[mass]] read the other way, left out, is made only where it is asked: a sweep's every variant asks this)
+    typed = written_unit(rocket) is not None
+    asked = [(read, None, "without it", None) for m in rocket.masses
+             if m.origin == "given" and m.mass > 0 and m.x >= nose and typed
              for read in [Part(m.name, "mass", m.mass, m.x, m.inertia, m)]]
     asked += [(read, own, f"read as its material's {weight(own.mass)}{wall},", (c, wall)) for read, own, c, wall in
               _whole_weighed_parts(rocket)]
     for read, other, way, weighed in asked:
         # the rest of the rocket, the part read the other way (a [[mass]] left out, a part as its material), without
         # the motor and with it: a part's own mass typed as the whole's replaces that part's, a [[mass]] adds to it
-        airframe = structure - read.mass + other.mass
+        airframe = structure - read.mass + (0.0 if other is None else other.mass)
         rests = [(airframe, "without its motor" if motor is not None else "")]
         if motor is not None:
             rests.insert(0, (airframe + motor.mass, "with its motor"))
@@ -302,6 +304,8 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
         if not near:
             continue
         rest, how = near[0]
+        if other is None:
+            other = replace(read, mass=0.0, inertia=0.0)
         got = _reread(rocket, [(read, other, 1)])
         text, lowers = "", None
         if got.moved and got.margin is not None and not rocket.cg_measured and abs(got.moved[0]) >= 0.005:

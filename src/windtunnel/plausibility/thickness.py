@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from .. import materials, units
+from ..aero.barrowman import pod_part_name
 from ..limits import RANGES, fitting_unit
 from ..mass import body_part, fin_part
 from ..model import BodySegment, Rocket
@@ -97,7 +98,6 @@ def _thin_fins(rocket: Rocket, f, label: str, count: int) -> Finding | None:
 def _walls(rocket: Rocket) -> list[Finding]:
     """A nose cone's, body tube's, transition's (the rocket's and its pods') or tube fin's wall thinner than paper
     (``thinner_than_paper``): 0.06 in a mm file, meant in inches, reads a 0.2 g nose for 5 g and flips the verdict."""
-    from ..aero.barrowman import pod_part_name
     walls = [(s.name, s.structure, s, 1) for s in rocket.body]
     walls += [(pod_part_name(pod, s), s.structure, s, pod.count) for pod in rocket.pods for s in pod.body]
     walls += [(t.name, t.structure, None, 1) for t in rocket.tube_fins]
@@ -167,7 +167,6 @@ def _solid(rocket: Rocket) -> list[tuple[BodySegment, int, str]]:
     ``Structure.solid``); a mesh's is its own shape."""
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
         return []
-    from ..aero.barrowman import pod_part_name
     segments = [(s, 1, s.name) for s in rocket.body] + [(s, pod.count, pod_part_name(pod, s)) for pod in rocket.pods
                                                          for s in pod.body]
     return [(s, n, name) for s, n, name in segments if s.structure.mass is None and _read_solid(s)]
