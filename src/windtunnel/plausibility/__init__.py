@@ -50,8 +50,9 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
             *_close_fins(rocket), *_canards(rocket), *_tube_fins(rocket), *_long_tube_fins(rocket), *after,
             *_swapped_ends(rocket),
             *_steps(rocket), *_walls(rocket),
-            *solid_shells(rocket), *_guides(rocket), *_lug_sizes(rocket),
-            *_pods(rocket), *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
+            *solid_shells(rocket),
+            *_guided(_Guided(rocket.body, rocket.length, rocket.length_unit, rocket.source, rocket.lugs, rocket.pods)),
+            *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
             *_part_cg_origins(rocket), *_whole_rocket_masses(rocket),   # (before the sharper findings of an item)
             *_heavy_bare_masses(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
@@ -76,3 +77,21 @@ class _Unfinned(NamedTuple):
 def _unfinned(rocket: _Unfinned) -> tuple[tuple[Finding, ...], tuple[Finding, ...]]:
     """``review``'s findings before the fins' (size, motor fit, motor curve) and after them (body)."""
     return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket)), tuple(_body(rocket))
+
+
+class _Guided(NamedTuple):
+    """What of a rocket (not a mesh's) its launch guides' and pods' findings read, as the rocket's fields: its body,
+    length, unit and source (whose file wrote it), its guides and pods."""
+    body: tuple
+    length: float
+    length_unit: str
+    source: str
+    lugs: tuple
+    pods: tuple
+    mesh: None = None
+
+
+@kept.by_value(64)   # a sweep of the fins or the masses has the same body, guides and pods in every variant
+def _guided(rocket: _Guided) -> tuple[Finding, ...]:
+    """``review``'s findings of the launch guides (reaching off the body, their sizes) and of the pods' places."""
+    return (*_guides(rocket), *_lug_sizes(rocket), *_pods(rocket))
