@@ -105,7 +105,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     or whose upper stage its charge cannot light: a no-go, its staged flight not flown (its recovery, then, not
     assessed).
     ``rail_text``: the rail as typed (--rail "3 ft"), said with its SI value. ``summary``: the rail exit's summary
-    line too (a report's: a sweep's row reads none)."""
+    line too, and the extras only a report or the JSON reads (``flight_facts``, ``safety_code``): a sweep's row
+    reads none."""
     if late_staging is not None and not unflown:
         unflown = late_staging[4]
     rocket = analysis.rocket
@@ -144,7 +145,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     checks = [_reading_flips(f, shown, a.thresholds.stable) for f in findings]
     checks += [*_stability(a, rail), *(_measured_cg(a) or _probe_cg(a)), *_fins_at_speed(a),
                *_motor(a, rail, rail_length),
-               *_safety_code(a), *_launch_site(a, flight),
+               *_safety_code(a, summary), *_launch_site(a, flight),
                *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
         checks.append(_unflown_recovery(a, unflyable))
@@ -199,7 +200,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         undecided = undecided or c.undecided
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown or undecided \
         else "go"
-    if flight is not None:
+    if flight is not None and summary:
         leaning = day is not None and (flight is wind_flight or staged) and day.angle   # (the memo's: vertical)
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None, day.angle if leaning else 0.0,
                                           day.rail_bearing if leaning else None)

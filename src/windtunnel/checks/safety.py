@@ -53,13 +53,14 @@ def _class_of(rocket, launch_mass: float | None):
     return kept.on(rocket, ("safety_code", launch_mass), lambda: classify(rocket, launch_mass))
 
 
-def _safety_code(a) -> list[Check]:
+def _safety_code(a, summary: bool = True) -> list[Check]:
     """The rocket's class (model rocket, NFPA 1122, or high power, NFPA 1127, with the certification level and FAA
     class): information, a warning when it cannot be told (a motor's propellant not given, a mass missing) or no
-    certification level covers it; its numbers go in ``extras["safety_code"]``. No motor and within 1,500 g: none
-    (the motor check says there is none to class it by)."""
+    certification level covers it; its numbers go in ``extras["safety_code"]`` (``summary``: else not, a sweep's
+    row reads none). No motor and within 1,500 g: none (the motor check says there is none to class it by)."""
     found = _class_of(a.rocket, _lift_off_mass(a))
-    a.extras["safety_code"] = found.to_dict()
+    if summary:
+        a.extras["safety_code"] = found.to_dict()
     if a.rocket.motor is None and found.rocket_class is None:
         return []
     # high power by its lift-off mass alone, where bare masses read in g or oz are within a model rocket's
