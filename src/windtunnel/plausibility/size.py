@@ -183,12 +183,16 @@ def _radius_for_diameter(rocket: Rocket) -> list[Finding]:
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml") or mount is None or \
             mount.bore is None or mount.pod is not None or rocket.pods or rocket.tube_fins:
         return []
+    d = rocket.reference_diameter
+    # (first: most rockets are not that slender, whatever their mount; no body's width, no bore to have room in)
+    if not d > 0 or rocket.length / d <= SLENDER:
+        return []
     tube = holding_tube(rocket.body, mount.x_aft - mount.motor.length, mount.x_aft)
     if tube is None:
         return []
     bore = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0))
-    side, d = (bore - mount.bore) / 2, rocket.reference_diameter
-    if not MOUNT_FLUSH <= side < RING_ROOM or rocket.length / d <= SLENDER:
+    side = (bore - mount.bore) / 2
+    if not MOUNT_FLUSH <= side < RING_ROOM:
         return []
     doubled = replace(rocket, body=tuple(replace(b, r_fore=2 * b.r_fore, r_aft=2 * b.r_aft) for b in rocket.body),
                       fins=tuple(replace(f, body_radius=2 * f.body_radius) for f in rocket.fins))

@@ -105,7 +105,15 @@ def _deg(angle: float | None) -> float | None:
 
 def _plain(row: dict) -> dict:
     """numpy scalars as Python numbers: the row is written as CSV text and JSON as it is."""
-    return {k: v if type(v) in _PLAIN else v.item() if hasattr(v, "item") else v for k, v in row.items()}
+    out = {}
+    for k, v in row.items():
+        if type(v) not in _PLAIN:
+            try:   # (a numpy scalar's: one call, not hasattr's and then its own)
+                v = v.item()
+            except AttributeError:
+                pass
+        out[k] = v
+    return out
 
 
 _PLAIN = frozenset((float, int, str, bool, type(None)))   # (what a row mostly holds: nothing to ask of them)
