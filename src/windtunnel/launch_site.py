@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from . import kept
 from .model import class_letter, impulse_class_number
 
 FOOT = 0.3048   # m
@@ -67,6 +68,25 @@ def launch_site(found, apogee: float | None = None, landing: tuple[float, float]
 
 def _asked(found, apogee: float | None) -> Site | None:
     """``launch_site`` without a landing."""
+    if found.rocket_class == "model":   # (its site reads neither the apogee nor the lift-off mass)
+        return _model_site(_ModelClass(found.motors, found.installed_impulse))
+    return _site(found, apogee)
+
+
+class _ModelClass(NamedTuple):
+    """What the site of a model rocket's class (a ``safety_code.Classification``) reads of it: its motors."""
+    motors: tuple
+    installed_impulse: float | None
+    rocket_class: str = "model"
+
+
+@kept.by_value(16)   # a sweep's variants of one motor: one site, whatever each weighs and however high it flies
+def _model_site(found: _ModelClass) -> Site | None:
+    return _site(found, None)
+
+
+def _site(found, apogee: float | None) -> Site | None:
+    """``_asked``'s site of the class ``found``, the flight's ``apogee`` (m; None: not flown)."""
     if not found.motors:
         return None
     if found.installed_impulse is None:
