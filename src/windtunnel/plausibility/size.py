@@ -183,8 +183,8 @@ def _radius_for_diameter(rocket: Rocket) -> list[Finding]:
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml") or mount is None or \
             mount.bore is None or mount.pod is not None or rocket.pods or rocket.tube_fins:
         return []
-    d = rocket.reference_diameter
     # (first: most rockets are not that slender, whatever their mount; no body's width, no bore to have room in)
+    d = rocket.reference_diameter if rocket.body else 0.0
     if not d > 0 or rocket.length / d <= SLENDER:
         return []
     tube = holding_tube(rocket.body, mount.x_aft - mount.motor.length, mount.x_aft)
