@@ -8,6 +8,7 @@ from .. import kept
 from ..sided import sided
 from ..analysis import assessed
 from ..flight.atmosphere import G0
+from ..launch_site import launch_site
 from ..plausibility.mass_units import outweighing_slip
 from ..safety_code import LAUNCH_MASS, classify
 from .check import Check, _sentence
@@ -52,13 +53,14 @@ def _class_of(rocket, launch_mass: float | None):
     return kept.on(rocket, ("safety_code", launch_mass), lambda: classify(rocket, launch_mass))
 
 
-def _safety_code(a) -> list[Check]:
+def _safety_code(a, summary: bool = True) -> list[Check]:
     """The rocket's class (model rocket, NFPA 1122, or high power, NFPA 1127, with the certification level and FAA
     class): information, a warning when it cannot be told (a motor's propellant not given, a mass missing) or no
-    certification level covers it; its numbers go in ``extras["safety_code"]``. No motor and within 1,500 g: none
-    (the motor check says there is none to class it by)."""
+    certification level covers it; its numbers go in ``extras["safety_code"]`` (``summary``: else not, a sweep's
+    row reads none). No motor and within 1,500 g: none (the motor check says there is none to class it by)."""
     found = _class_of(a.rocket, _lift_off_mass(a))
-    a.extras["safety_code"] = found.to_dict()
+    if summary:
+        a.extras["safety_code"] = found.to_dict()
     if a.rocket.motor is None and found.rocket_class is None:
         return []
     # high power by its lift-off mass alone, where bare masses read in g or oz are within a model rocket's
@@ -82,7 +84,6 @@ def _launch_site(a, flight) -> list[Check]:
 def launch_site_check(rocket, launch_mass: float | None, flight) -> Check | None:
     """``_launch_site``'s check of the ``rocket`` weighing ``launch_mass`` (kg; None: not known) and its ``flight``
     (None: not flown): analyze's, and fly's where it warns (a landing off the field). None without a motor."""
-    from ..launch_site import launch_site
     found = _class_of(rocket, launch_mass)
     apogee = flight.apogee.altitude if flight is not None else None
     # where it lands, when that is off the pad: in a wind, or off a tilted launcher in still air (a 30° launcher
