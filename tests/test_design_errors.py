@@ -245,3 +245,29 @@ def test_a_motor_longer_than_the_rocket_asks_about_the_files_unit(write_design, 
     assert code == 2 and err.count("\n") == 1
     assert ("the 124 mm motor reaches ahead of the nose tip of a rocket 100 mm long: are its lengths in a larger "
             "unit than the file's mm?") in err, err
+
+
+def test_a_value_read_before_is_read_again_as_it_was_and_refused_where_it_was():
+    """``_Table`` keeps what it read and passed by the value, its kind, unit and checks: the same value read again
+    is the same number (a minus zero kept apart from zero, an int from a float), and a value read before refused
+    under other checks, or in another field, is refused there, naming that field."""
+    import math
+
+    from windtunnel.errors import InputError
+    from windtunnel.inputs.design.table import _Table
+
+    def table(data, where="fins[0]"):
+        return _Table(data, where, "t.toml", set(data), "mm", "g")
+
+    for _ in range(2):   # (the second read from what the first kept)
+        assert table({"span": "50 mm"}).length("span") == 0.05
+        assert math.copysign(1.0, table({"position": -0.0}).length("position")) == -1.0
+        assert math.copysign(1.0, table({"position": 0.0}).length("position")) == 1.0
+        assert table({"mass": 8}).mass("mass") == 0.008
+        assert table({"cg": "8 in"}).length("cg") == 8 * 0.0254
+    for checks, field in (({"positive": True}, "position"), ({"positive": True}, "sweep")):
+        with pytest.raises(InputError, match=rf"fins\[1\]\.{field}.*must be > 0"):
+            table({field: 0.0}, "fins[1]").length(field, **checks)
+    with pytest.raises(InputError, match=r"fins\[0\]\.thickness.*must be ≥ 0"):
+        table({"thickness": "-5 mm"}).length("thickness", nonnegative=True)
+    assert table({"thickness": "-5 mm"}).length("thickness") == -0.005

@@ -25,6 +25,13 @@ def _within(magnitude: float, bounds) -> bool:
     return magnitude == 0 or bounds.low <= magnitude <= bounds.high
 
 
+# The quantities ``_Table._quantity`` read and passed, by (the raw value's type, the value, its repr: -0.0 apart
+# from 0.0, the kind, the default unit, the checks): a pure function of these, so read again from here. At most
+# _READ_MOST held (then emptied: a sweep's chunk reads a few new ones a variant).
+_READ: dict = {}
+_READ_MOST = 4096
+
+
 class _Table:
     """One TOML table being read: converts fields to SI and reports errors with the field's full name."""
 
@@ -73,6 +80,15 @@ class _Table:
                 raise self.error(key, "missing (required)")
             return default
         raw = self.data[key]
+        # a value read before as the same kind in the same unit under the same checks reads the same (a sweep's
+        # variants read their tables' unvaried fields again: a length typed "50 mm" costs 13 µs to parse)
+        memo = (type(raw), raw, repr(raw), kind, unit, positive, nonnegative, limit)
+        try:
+            return _READ[memo]
+        except KeyError:
+            pass
+        except TypeError:   # (an array or a table where a quantity goes: refused below)
+            memo = None
         try:
             value = units.parse(raw, kind, unit)
         except units.UnitError as exc:
@@ -92,6 +108,10 @@ class _Table:
         if kind == "time" and span and bare is not None and (meant := limits.bare_ms_meant(bare, *span.bounds)):
             raise self.error(key, f"{bare:g} s is outside {span.low:g}–{span.high:g} s ({span.what}); {meant}")
         self._limit(key, value, limit, (kind, units.split(raw, unit)[1]) if kind == "mass" else None)
+        if memo is not None:
+            if len(_READ) >= _READ_MOST:
+                _READ.clear()
+            _READ[memo] = value
         return value
 
     def _limit(self, key: str, value: float, limit: str | None, said: tuple[str, str] | None = None) -> None:
