@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import dataclasses
 
-from .. import kept
 from ..inputs.delays import delays_text, unlisted, untimed
 from ..model import Rocket
 from ..sided import pair
@@ -12,10 +11,21 @@ from .recovery import recovery_cds
 
 def numeric_delays(motor) -> list[float]:
     """The delays (s) a motor is offered with; "P" (plugged) and other words are not delays."""
-    return list(_numeric(motor.delays))
+    delays = motor.delays
+    try:   # (a sweep's flights and checks ask them of the same motor's delays seven times a variant)
+        return list(_NUMERIC[delays])
+    except KeyError:
+        if len(_NUMERIC) >= 64:
+            _NUMERIC.clear()
+        found = _NUMERIC[delays] = _numeric(delays)
+        return list(found)
+    except TypeError:   # (delays that cannot be hashed: a motor built by hand with a list)
+        return list(_numeric(delays))
 
 
-@kept.by_value(64)   # a sweep's flights ask them of the same motor's delays three times a variant
+_NUMERIC: dict = {}   # the delays' numbers by the delays (a tuple of the motor's words)
+
+
 def _numeric(delays) -> tuple[float, ...]:
     out = []
     for d in delays:

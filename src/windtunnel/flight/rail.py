@@ -107,10 +107,11 @@ def launch_in(rail_length: float, vehicle: Vehicle | None) -> Launch:
         return _still_launch(rail_length, Atmosphere())
     # kept on the vehicle by the rail's length (an assessment asks it of its vehicle a few times; the cache below
     # hashes the air, a dataclass, each time)
-    found = vehicle.kept.get(("still launch", rail_length))
-    if found is None:
+    try:
+        return vehicle.kept[("still launch", rail_length)]
+    except KeyError:
         found = vehicle.kept[("still launch", rail_length)] = _still_launch(rail_length, vehicle.atmosphere)
-    return found
+        return found
 
 
 @lru_cache(maxsize=64)   # by value (a frozen Launch of frozen air): every variant of a sweep asks the same
@@ -178,14 +179,22 @@ def rail_phase(v: Vehicle, launch: Launch):
     if v.atmosphere != launch.atmosphere:
         raise ValueError("the vehicle was made for other air than the launch's")
     key = rail_key(v, launch)
-    return kept.on(v, key, lambda: _rail_rk4(v, *key[1:]))
+    try:   # (read first, as kept.on reads it: a sweep's every variant asks it five times)
+        return v.kept[key]
+    except KeyError:
+        found = v.kept[key] = _rail_rk4(v, *key[1:])
+        return found
 
 
 def rail_key(v: Vehicle, launch: Launch) -> tuple:
     """What the rail phase depends on besides the vehicle: ("rail", travel, ux, uz), its key in ``Vehicle.kept``
     (itself kept there by the rail's length and angle: one assessment's flights ask it a few times)."""
-    return kept.on(v, ("rail key", launch.rail_length, launch.angle),
-                   lambda: ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle)))
+    asked = ("rail key", launch.rail_length, launch.angle)
+    try:   # (read first, as kept.on reads it: a sweep's every variant asks it some eleven times)
+        return v.kept[asked]
+    except KeyError:
+        found = v.kept[asked] = ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle))
+        return found
 
 
 # s: RK4 steps on the rail, between the thrust curve's points. Against 1e-4 s on the bundled examples the exit
@@ -282,7 +291,12 @@ def exit_mach(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> float | None:
 def _drag_at(v: Vehicle, speed: float, z) -> tuple[float, float]:
     """``v.drag_force(speed, z, False)``, kept on the vehicle: a sweep chunk asks the rail exit's Mach ahead
     (``exit_mach``), its assessment the drag there (``rail_exit_state``)."""
-    return kept.on(v, ("drag at", speed, z), lambda: v.drag_force(speed, z, False))
+    key = ("drag at", speed, z)
+    try:
+        return v.kept[key]
+    except KeyError:
+        found = v.kept[key] = v.drag_force(speed, z, False)
+        return found
 
 
 def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_cg: float | None) -> RailExit:
