@@ -439,3 +439,35 @@ def test_without_recovery_flights_only_the_rail_exits_and_powered_flights_are_fl
         alone = vehicle_of(rocket, launch.atmosphere)
         for x, y in zip(powered_flight(rocket, launch, vehicle=v), powered_flight(rocket, launch, vehicle=alone)):
             assert close(x, y)
+
+
+@pytest.mark.parametrize("path, field, values", SWEEPS[:1] + SWEEPS[3:], ids=lambda p: getattr(p, "stem", None))
+def test_the_powered_flights_peaks_kept_are_each_run_s_own(path, field, values):
+    """The max Mach, its sample, the max q's and the speeds there that the lock-step keeps with each powered flight
+    (``max_mach.run_peaks``) are those of the run alone: its Mach's maximum, the first sample at it and at q's,
+    ``np.hypot`` of its own velocity there, to the bit; and the margins at max Mach and max q the assessment finds
+    with them are those of the same variant flown alone, by the scalar flights."""
+    from windtunnel.analysis import analyze
+    from windtunnel.flight.max_mach import add_max_mach, peaks_key, run_peaks
+
+    rockets = variants(path, field, values.tolist())
+    launches = still(rockets)
+    ahead, alone = fly_both(rockets, launches)
+    kept = 0
+    for rocket, a, b, launch in zip(rockets, ahead, alone, launches):
+        run = powered_flight(rocket, launch, vehicle=a)
+        if run is None:
+            continue
+        kept += peaks_key(run) in a.kept
+        t, y, mach, q = run
+        top, fastest, hardest, speeds = run_peaks(a, run)
+        assert (top, fastest, hardest) == (mach.max(), int(np.argmax(mach)), int(np.argmax(q)))
+        assert speeds == (np.hypot(y[2], y[3])[fastest], np.hypot(y[2], y[3])[hardest])
+        points = [add_max_mach(analyze(rocket), launch.rail_length, vehicle=v).extras for v in (a, b)]
+        for name in ("max_mach", "max_q"):   # (None: a fin CP not covered at that Mach, in both)
+            if points[1][name] is None:
+                assert points[0][name] is None
+                continue
+            assert points[0][name].keys() == points[1][name].keys()
+            assert close(list(points[0][name].values()), list(points[1][name].values()))
+    assert kept > lockstep.MIN_GROUP // 2

@@ -23,7 +23,7 @@ from .atmosphere import G0
 from .ejection import first_delay, numeric_delays, plan_ejection
 from .fleet import Fleet, group_key
 from .landings import land_ahead
-from .max_mach import POWERED_STEP, powered_key
+from .max_mach import POWERED_STEP, peaks_key, powered_key
 from .memo_steps import Climb, climb_key
 from .rail import RAIL_RK4_STEP, rail_key
 from .recovery import MAX_DESCENT
@@ -65,10 +65,12 @@ def _fly_group(members, dt: float, recovery: bool) -> None:
     if off:   # only these fly on (a rocket that never leaves the rail has no flight in the checks)
         rows = np.array(off)
         flying = fleet.take(rows)
-        for i, run in zip(off, _powered(flying, [exits[i] for i in off], ux[rows], uz[rows])):
-            if run is not LEFT:
+        for i, flown in zip(off, _powered(flying, [exits[i] for i in off], ux[rows], uz[rows])):
+            if flown is not LEFT:
                 v, launch = members[i][1], members[i][2]
-                v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
+                run, peaks = flown
+                if v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run) is run:
+                    v.kept[peaks_key(run)] = (run, peaks)   # (held with the run: its id is not reused)
         if not recovery:
             return
         aloft = [members[i] for i in off]   # (rocket, vehicle, launch) of the rows of ``flying``
@@ -213,7 +215,8 @@ def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
 
 
 def _powered(fleet: Fleet, exits, ux, uz) -> list:
-    """``max_mach.powered_flight``'s (t, [x, z, vx, vz], Mach, q) of each row from its rail exit, or LEFT."""
+    """``max_mach.powered_flight``'s (t, [x, z, vx, vz], Mach, q) of each row from its rail exit with its peaks
+    (``max_mach.run_peaks``'), or LEFT."""
     model = fleet.model
     T, H, counts = _grids(model.times, [float(t_exit) for t_exit, _ in exits])
     order = np.argsort(-counts, kind="stable")   # the rows still stepping: a prefix
@@ -240,14 +243,21 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     rho, a, _ = model.atmosphere.air_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
     speed = np.hypot(Y[:, 2], Y[:, 3])
     mach, q = speed / a, 0.5 * rho * speed**2
+    # each row's peaks, as run_peaks finds them in its run alone: past a row's last sample its states are zeros,
+    # its Mach and q 0.0 (a maximum and its first sample the run's own: a run's numbers are at least 0, its
+    # first sample at the maximum before them; a row of a number not finite is bad, not kept)
+    columns = np.arange(len(order))
+    fastest, hardest = mach.argmax(axis=0), q.argmax(axis=0)
+    found = zip(mach.max(axis=0).tolist(), fastest.tolist(), hardest.tolist(),
+                speed[fastest, columns].tolist(), speed[hardest, columns].tolist())
     # each row's run as views of the arrays turned row-major: one copy each, not one per row
     T, Y, mach, q = T.T.copy(), Y.transpose(2, 1, 0).copy(), mach.T.copy(), q.T.copy()
     for shared in (T, Y, mach, q):   # one row's result changed in place would change the others'
         shared.flags.writeable = False
     out: list = [LEFT] * len(exits)
-    for j, (i, end) in enumerate(zip(order.tolist(), (counts + 1).tolist())):
+    for j, (i, end, (top, k_mach, k_q, *speeds)) in enumerate(zip(order.tolist(), (counts + 1).tolist(), found)):
         if not bad[j]:
-            out[i] = (T[j, :end], Y[j, :, :end], mach[j, :end], q[j, :end])
+            out[i] = (T[j, :end], Y[j, :, :end], mach[j, :end], q[j, :end]), (top, k_mach, k_q, tuple(speeds))
     return out
 
 

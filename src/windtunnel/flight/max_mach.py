@@ -90,12 +90,12 @@ def keep_cgs(pairs) -> None:
             rocket.kept[("cg at", t)] = x
 
 
-def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg, parts) -> FlightPoint:
+def _point(rocket: Rocket, what: str, i: int, speed: float, t, mach, altitude, q, launch_cg, parts) -> FlightPoint:
     cp = barrowman_cp(rocket, float(mach[i]))
     found = getattr(rocket, "kept", {}).get(("cg at", float(t[i]))) if launch_cg is None and parts is None else None
     # (at one instant: no array of one around it)
     cg = found if found is not None else float(cg_at(rocket, t[i], launch_cg, parts))
-    return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=float(speed[i]),
+    return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=speed,
                        altitude=float(altitude[i]), dynamic_pressure=float(q[i]), cg=cg, cp=cp,
                        margin_calibers=(cp - cg) / rocket.reference_diameter)
 
@@ -124,25 +124,55 @@ def _peak_samples(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> list[tupl
         run = powered_flight(rocket, launch, vehicle=vehicle)
     except ValueError:   # it diverges: add_max_mach meets it in its own place
         return []
-    if run is None or float(run[2].max()) > drag_mod.MAX_MACH:
+    if run is None:
         return []
-    t, mach, q = run[0], run[2], run[3]
-    return [(float(t[i]), float(mach[i])) for i in (int(mach.argmax()), int(q.argmax()))]
+    top, fastest, hardest, _ = run_peaks(vehicle, run)
+    if float(top) > drag_mod.MAX_MACH:
+        return []
+    t, mach = run[0], run[2]
+    return [(float(t[i]), float(mach[i])) for i in (fastest, hardest)]
 
 
 def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None, parts=None):
     """(max-Mach point, max-q point) of the samples given (the ascent); ``parts`` as for ``cg_at``."""
-    args = (t, mach, speed, altitude, q, launch_cg, parts)
     fastest, hardest = int(mach.argmax()), int(q.argmax())   # (np.argmax: the same, through a wrapper)
+    return _peaks(rocket, fastest, hardest, (float(speed[fastest]), float(speed[hardest])),
+                  (t, mach, altitude, q, launch_cg, parts))
+
+
+def _peaks(rocket: Rocket, fastest: int, hardest: int, speeds: tuple, args: tuple):
+    """``peaks`` of its samples' max Mach and max q at samples ``fastest`` and ``hardest``, at ``speeds`` there;
+    ``args``: (t, mach, altitude, q, launch_cg, parts) as ``peaks`` takes them."""
+    mach = args[1]
     # (one sample both: its Mach asked once)
     why = next((w for w in (lift_not_covered(rocket, float(mach[i])) for i in dict.fromkeys((fastest, hardest)))
                 if w), None)
     if why:   # (as a fin CP not covered there: the margin is not assessed)
         raise NotCovered(why)
-    at_mach = _point(rocket, "max Mach", fastest, *args)
+    at_mach = _point(rocket, "max Mach", fastest, speeds[0], *args)
     if hardest == fastest:   # one sample: its CP (a Barrowman build-up) is not worked out twice
         return at_mach, FlightPoint(**{**vars(at_mach), "what": "max q"})   # (replace's, without its overhead)
-    return at_mach, _point(rocket, "max q", hardest, *args)
+    return at_mach, _point(rocket, "max q", hardest, speeds[1], *args)
+
+
+def peaks_key(run) -> tuple:
+    """Where a powered flight's ``run`` has its peaks kept in its vehicle's ``kept`` (lockstep.py keeps them with
+    the run): by the run's identity, the run kept beside them."""
+    return ("powered peaks", id(run))
+
+
+def run_peaks(v: Vehicle, run) -> tuple:
+    """(the max Mach, its sample, the max q's sample, (the speed at each)) of a powered flight's ``run`` (t, [x, z,
+    vx, vz], Mach, q): those kept with it where the lock-step flights flew it (the run itself, not one with the
+    rail before it: ``_with_rail``), else worked out of it, the same numbers (a maximum and the first sample at
+    it, each row's; the speeds ``np.hypot``'s, elementwise)."""
+    found = v.kept.get(peaks_key(run))
+    if found is not None and found[0] is run:
+        return found[1]
+    t, y, mach, q = run
+    fastest, hardest = int(mach.argmax()), int(q.argmax())
+    speeds = np.hypot(y[2][[fastest, hardest]], y[3][[fastest, hardest]])
+    return mach.max(), fastest, hardest, (float(speeds[0]), float(speeds[1]))
 
 
 POWERED_STEP = 0.02   # s: the powered flight's longest RK4 step
@@ -276,11 +306,12 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
         if run is None:
             return analysis   # add_rail_exit already says it never leaves the rail
         t, y, mach, q = run
-        if float(mach.max()) > drag_mod.MAX_MACH:
-            raise TooFast(too_fast(float(mach.max()), rocket=rocket))
+        top, i_fast, i_hard, speeds = run_peaks(vehicle, run)
+        if float(top) > drag_mod.MAX_MACH:
+            raise TooFast(too_fast(float(top), rocket=rocket))
         try:
             # (the vehicle's parts are the rocket's own: vehicle_of)
-            fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)
+            fastest, hardest = _peaks(rocket, i_fast, i_hard, speeds, (t, mach, y[1], q, launch_cg, None))
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
             k = int(mach.argmax())   # the flight's top speed is known still: fin flutter is warned of at it
