@@ -59,8 +59,8 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
     """The rocket's CG at times ``t`` (array): the structure fixed, the motor's mass falling at its fixed CG.
 
     ``launch_cg`` (a measured balance point) moves the curve so that it starts there (``mass.measured_cg``).
-    ``parts``: the structure's (``mass.structure_parts``) when already known; None: the rocket's own, their sum kept with it
-    (each flight point asks it).
+    ``parts``: the structure's (``mass.structure_parts``) when already known; None: the rocket's own, their sum kept
+    with it (each flight point asks it).
     """
     structure = structure_sum(rocket) if parts is None else mass.combine(parts)
     t = np.asarray(t, dtype=float)
