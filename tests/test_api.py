@@ -195,7 +195,7 @@ def test_every_api_docstring_example_is_true(tmp_path, monkeypatch):
 def test_to_dict_is_what_json_prints_but_its_schema_version(run_cli):
     """The README: `checked.to_dict()` is what --json prints but its "schema_version", and its inf or nan (null in
     strict JSON): the Alpha's unstable_crosswind is inf (no crosswind makes it unstable), null in --json."""
-    from windtunnel.commands.common import SCHEMA_VERSION, to_json
+    from windtunnel.plain import SCHEMA_VERSION, to_json
     got = windtunnel.assess(EXAMPLES / "alpha.toml").to_dict()
     printed = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
     assert printed.pop("schema_version") == SCHEMA_VERSION and set(printed) == set(got)

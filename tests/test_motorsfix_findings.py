@@ -22,7 +22,7 @@ def test_fly_motor_on_a_cluster_flies_every_tube_of_it(run_cli, tmp_path):
     # two C6 tubes in a 50 mm body: its own C6-5 flies "2×C6" (17.6 N·s), as `analyze --motor C6-5` loads it;
     # `fly --motor C6-5` flew one C6 (8.8 N·s, 23 g) to about half the apogee, its best delay that weaker rocket's
     from windtunnel import load
-    from windtunnel.commands.common import with_motor
+    from windtunnel.motor_choice import with_motor
     from windtunnel.inputs.motors import find
     path = tmp_path / "double.ork"
     path.write_text(ork_xml(nose() + tube(children=DOUBLE, radius="0.025")), encoding="utf-8")

@@ -9,7 +9,7 @@ import pytest
 
 import windtunnel
 from windtunnel import meshing
-from windtunnel.commands.common import with_motor
+from windtunnel.motor_choice import with_motor
 from windtunnel.inputs.motors import find
 from windtunnel.plausibility.motor_mount import motor_fit
 

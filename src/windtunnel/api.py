@@ -50,7 +50,7 @@ def load(path, **options):
         if motors is None or isinstance(motors, dict):   # (a dict: the readers' own, of Motors by stage)
             rocket = read(path, **options, **({} if motors is None else {"motors": motors}))
         else:   # as --motor: "C6-5", "2=C6-0", a .eng file, for a mesh, a design or an .ork
-            from .commands.common import motored
+            from .motor_choice import motored
             from .api_args import motor_specs
             rocket = motored(Path(path), options, motor_specs(motors))
     except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
@@ -197,8 +197,8 @@ def fly(design, launch=None, method: str = "rigid", **options):
     cg = options.pop("launch_cg", None)
     if cg is not None:   # as fly --cg: a mesh's own mass placed to balance there (its flight flies so, not only its
         # rail exit's margin); a design's CG is where its parts put it, refused in fly's words
-        from .commands.fly import no_design_cg
         from .inputs.mesh.construction import measured
+        from .refusals import no_design_cg
         if rocket.mesh is None:
             no_design_cg(rocket.source, field="launch_cg")
         rocket = measured(rocket, cg, str(rocket.source or ""), "launch_cg")
@@ -426,7 +426,7 @@ def to_json(result) -> str:
         >>> json.loads(windtunnel.to_json(windtunnel.analyze("examples/alpha.toml")))["verdict"]
         'stable'
     """
-    from .commands.common import to_json as document
+    from .plain import to_json as document
     if not callable(getattr(result, "to_dict", None)):   # (a Rocket is a design, not a result)
         from .errors import InputError
         raise InputError("", "result", f"expected a windtunnel result (what analyze, assess, fly, pivot, demo or "

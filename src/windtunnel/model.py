@@ -661,7 +661,7 @@ def mesh_subject(kind: str, what: str) -> str:
 
 def part_alone(rocket) -> bool:
     """A mesh read as no whole rocket (a part alone, parts apart: its verdict says which): a motor longer than it
-    is not refused, nor fitted (commands.common.with_motor, plausibility.motor_fit)."""
+    is not refused, nor fitted (motor_choice.with_motor, plausibility.motor_fit)."""
     return rocket.mesh is not None and rocket.mesh.info.get("kind", "whole") != "whole"
 
 

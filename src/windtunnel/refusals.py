@@ -76,3 +76,12 @@ def refuse(reason: tuple[str, str] | None, file: str = "") -> None:
     if reason is not None:
         from .errors import InputError
         raise ValueError(InputError(file, *reason).line())
+
+
+def no_design_cg(path, user: str = "fly flies", field: str = "--cg") -> None:
+    """``--cg`` refused for a design, as ``user`` (the command's own words: "fly flies", "the worksheet draws");
+    ``field``: the option or argument (``windtunnel.fly``'s ``launch_cg``)."""
+    from .errors import InputError
+    raise InputError(str(path), field, f"places a mesh's own mass so the rocket balances there; {user} a "
+                                        "design's CG where its parts put it (analyze and report --cg judge its "
+                                        "margins at a measured balance point; a nose weight in [[mass]] moves it)")

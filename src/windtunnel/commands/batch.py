@@ -48,7 +48,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
                          f'units: give one ({rail_readings(float(rail_text))})')
     check_table_target(output, paths)
     if motor_specs:   # a motor not found is one line before the batch, not every row's error
-        from .common import stage_motors
+        from ..motor_choice import stage_motors
         stage_motors(motor_specs)
     _check_mesh_options(paths, {k: v for k, v in mesh.items() if v is not None})
     _say_bare_turbulence(paths)

@@ -13,6 +13,7 @@ from ..errors import InputError, printable
 from ..fly_findings import (broken_rules, turning_most_flown, with_findings, with_launch_rules, with_read_warnings,
                             with_swept_wedges)
 from ..option_rules import CHOICES, SPANS
+from ..refusals import no_design_cg
 from ..typed_lengths import balance_point, parse_length
 from .common import (Seconds, Tilt, as_it_is, check_outputs, check_plot_format, input_files, input_options,
                      load_input, needs_a_body, parse_speed, refused, resolve_design, said_weighed,
@@ -251,7 +252,7 @@ def launch_from(path: Path, given: dict, wind_elsewhere: bool = False):
 def _with_motor(rocket, spec: str, delay: float | None):
     """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file. A --delay beside a
     --motor naming another delay is two values for one thing, refused as a design's [motor] table refuses them."""
-    from .common import motor_from_spec, with_motor
+    from ..motor_choice import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
     delay, drilled_from = delay_beside_motor(spec, motor, spec_delay, delay)
     from ..inputs.motors import made_with, made_with_said
@@ -624,14 +625,6 @@ def _air(launch, method: str) -> str:
     if method == "rigid" or launch.wind.calm:
         return launch.wind.describe()
     return f"still air: the {method} method flies no wind (the {launch.wind.describe()} needs --method rigid)"
-
-
-def no_design_cg(path, user: str = "fly flies", field: str = "--cg") -> None:
-    """``--cg`` refused for a design, as ``user`` (the command's own words: "fly flies", "the worksheet draws");
-    ``field``: the option or argument (``windtunnel.fly``'s ``launch_cg``)."""
-    raise InputError(str(path), field, f"places a mesh's own mass so the rocket balances there; {user} a "
-                                        "design's CG where its parts put it (analyze and report --cg judge its "
-                                        "margins at a measured balance point; a nose weight in [[mass]] moves it)")
 
 
 def balanced(path, rocket, cg_text: str, user: str = "fly flies"):

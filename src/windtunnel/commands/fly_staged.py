@@ -7,7 +7,8 @@ from pathlib import Path
 from .. import units
 from ..errors import InputError, printable
 from ..present import spent_stage
-from .common import resolve_design, stage_motors, to_json
+from ..motor_choice import by_stage, stage_motors
+from .common import resolve_design, to_json
 
 
 def is_staged(design, inputs) -> bool:
@@ -54,7 +55,6 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     phases, parts, events = stack(path, inputs.get("config"), motors)
     phases = _last_stage_delay(path, phases, motors, delay, drilled_from)
     if plugged:
-        from .common import by_stage
         from .fly import plugged_motor
         spec = by_stage(motor_specs, "--motor", "MOTOR", "2=C6-0").get(1) if motor_specs else None
         phases = [*phases[:-1], plugged_motor(path, phases[-1], spec, stage=1)]
@@ -78,7 +78,6 @@ def _stage_one_delay(motor_specs, motors: dict | None, delay: float | None) -> t
     fly reads it beside its --motor (``fly.delay_beside_motor``): a plugged motor or another delay refused, with the
     alternatives the tool takes, an adjustable one ("H128W-14A") drilled down. (It compared the numbers only: a
     plugged sustainer flew a 5 s ejection.)"""
-    from .common import by_stage
     from .fly import delay_beside_motor
     if delay is None or not motors or 1 not in motors:
         return motors, None

@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import click
 
-from .common import say_left_out, to_json
+from ..motor_choice import say_left_out
+from .common import to_json
 
 
 def motor_row(m) -> dict:

@@ -2,7 +2,8 @@
 upper stage after separation (stages 1…k from the nose, as ``--stage k`` loads them), for ``analyze`` and ``report``."""
 from __future__ import annotations
 
-from .common import load_input, resolve_design, stage_of
+from ..motor_choice import stage_of
+from .common import load_input, resolve_design
 
 
 def stage_count(design, inputs) -> int:

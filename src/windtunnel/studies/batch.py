@@ -248,11 +248,11 @@ def _with_report(row: dict, path: Path, report: Path | None, given: dict, option
 
 def on_motor(path: Path, given: dict, options: BatchOptions):
     """(the Rocket of ``path`` on the batch's --motor, its Analysis, the row's ``motor`` cell) as ``analyze FILE
-    --motor M`` loads (commands.common.motored: the one resolver and placing) and judges it (analyze.judged: its
+    --motor M`` loads (motor_choice.motored: the one resolver and placing) and judges it (analyze.judged: its
     design's [launch], an .ork's saved wind, a staged file's stages); the cell names the motor flown and the file's
     own one it replaces."""
     from ..commands import analyze as analyze_command
-    from ..commands.common import motored
+    from ..motor_choice import motored
     from ..commands.report import INPUT_OPTIONS
     from ..inputs import MESH_SUFFIXES, load, staged
     from ..plausibility.size import refuse_implausible

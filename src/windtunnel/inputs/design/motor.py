@@ -135,7 +135,7 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
                                   "out for the motor flush with the aft end")
     x_aft = t.length("position", default=seat or rocket_length, positive=True)   # (seat: a mesh's recessed mount)
     if alone and not t.has("position"):   # a mesh of a part alone (a nose cone) shorter than its motor: not refused,
-        x_aft = max(x_aft, motor.length)  # its verdict says what it is (commands.common.with_motor likewise)
+        x_aft = max(x_aft, motor.length)  # its verdict says what it is (motor_choice.with_motor likewise)
     if x_aft > rocket_length + motor.length:
         raise t.error("position", "puts the motor entirely behind the rocket")
     if x_aft - motor.length < 0:
