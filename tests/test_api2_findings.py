@@ -108,9 +108,7 @@ def test_pivot_takes_a_sub_degree_release_with_its_unit_and_a_degree_grid_by_alp
     grid = np.linspace(0, 1.5, 16)
     degrees = windtunnel.pivot(rocket, alpha_deg=grid)
     assert degrees.sweep.alpha == pytest.approx(np.radians(grid))
-    with pytest.warns(windtunnel.UnitWarning, match=r"alpha \[0, 0.1, .* is read in radians \(0–85.94°\), but "
-                                                   r"reads as degrees too \(0–1.5°\)"):   # (said, as the CLI says it)
-        radians = windtunnel.pivot(rocket, alpha=grid)
+    radians = windtunnel.pivot(rocket, alpha=grid)   # (tenths of a radian: not asked, api3_findings)
     assert "α 0–1.5° (16 angles)" in repr(degrees) and "α 0–85.94° (16 angles)" in repr(radians)
     # the same numbers as radians: the repr says which was run
     assert windtunnel.pivot.run(rocket, alpha_deg=list(range(0, 91, 5))).to_dict() == \

@@ -1,8 +1,16 @@
 """The Python API as a first-time user types it: its imports, its angles, its slips (the api3 stop)."""
+import math
 import os
 import subprocess
 import sys
+import warnings
 from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import InputError, UnitWarning
 
 ROOT = Path(__file__).resolve().parents[1]
 ALPHA = ROOT / "examples" / "alpha.toml"
@@ -20,3 +28,59 @@ def test_the_api_loads_no_command_module():
                          env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
     assert run.returncode == 0, run.stderr
     assert run.stdout.split() == ["launch_cg", "[]"], run.stdout
+
+
+@pytest.fixture(scope="module")
+def alpha_rocket():
+    return windtunnel.load(ALPHA)
+
+
+@pytest.mark.parametrize("grid", [np.linspace(0, 1.2, 13), np.linspace(0, 1.5, 16), np.arange(0, 1.55, 0.05),
+                                  [0, 0.25, 0.75, 1.25], np.radians(np.arange(0, 91, 5)),
+                                  np.linspace(0, np.pi / 2, 16)], ids=str)
+def test_a_radians_grid_is_not_asked_whether_it_is_degrees(alpha_rocket, grid):
+    """pivot(alpha=numpy.linspace(0, 1.2, 13)), tenths of a radian (0–69°), was warned of as reading as degrees
+    (every angle a round hundredth): a grid in radians' own steps is silent, and runs in radians."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", UnitWarning)
+        exp = windtunnel.pivot(alpha_rocket, alpha=grid, pivots=20)
+    assert exp.sweep.alpha == pytest.approx(np.asarray(grid, dtype=float))
+
+
+def test_a_grid_of_whole_and_half_degrees_is_asked_and_one_past_pi_over_2_refused(alpha_rocket):
+    """A grid whose every angle is a whole or half degree, [0, 0.5, 1, 1.5], is how a grid in degrees is typed:
+    warned once, naming both readings; numpy.linspace(0, 15, 16) reads as 0–859° in radians and is refused,
+    naming alpha_deg (as before)."""
+    with pytest.warns(UnitWarning, match=r"alpha \[0, 0.5, 1, 1.5\] is read in radians \(0–85.94°\), but reads as "
+                                         r"degrees too \(0–1.5° in whole and half degrees\): for degrees give "
+                                         r"alpha_deg=\[0, 0.5, 1, 1.5\]") as said:
+        exp = windtunnel.pivot(alpha_rocket, alpha=[0, 0.5, 1, 1.5], pivots=20)
+    assert len(said) == 1 and said[0].filename == __file__   # (at the caller's line)
+    assert exp.sweep.alpha[-1] == pytest.approx(1.5)   # read as documented: radians
+    with pytest.raises(InputError, match=r"alpha: .*reads as degrees \(0–15°, as radians 0–859.4°\): give "
+                                         r"alpha_deg=\[0, 1, 2, 3, 4, 5, …\]"):
+        windtunnel.pivot(alpha_rocket, alpha=np.linspace(0, 15, 16), pivots=20)
+
+
+def test_analyze_alpha_takes_its_unit_and_a_bare_number_stays_degrees(alpha_rocket):
+    """analyze(alpha=) is degrees where pivot(alpha=) is radians: a bare number keeps its documented meaning
+    (degrees, as --alpha), one that reads as radians is warned of at the caller's line, and either unit may be
+    written: "0.26 rad" is the CP at 14.9°, as alpha=math.degrees(0.26) gives it."""
+    deg = windtunnel.analyze(alpha_rocket, alpha=15).to_dict()["cp_at_alpha"]
+    assert windtunnel.analyze(alpha_rocket, alpha="15 deg").to_dict()["cp_at_alpha"] == deg
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", UnitWarning)
+        rad = windtunnel.analyze(alpha_rocket, alpha="0.26 rad").to_dict()["cp_at_alpha"]
+    assert rad == windtunnel.analyze(alpha_rocket, alpha=math.degrees(0.26)).to_dict()["cp_at_alpha"]
+    assert rad["alpha_deg"] == pytest.approx(math.degrees(0.26), rel=1e-12)
+    with pytest.warns(UnitWarning, match=r'alpha=0.26 is read in degrees.*\(0.26 rad = 14.9°\): for that give '
+                                         r'alpha="0.26 rad"') as said:
+        bare = windtunnel.analyze(alpha_rocket, alpha=0.26).to_dict()["cp_at_alpha"]
+    assert said[0].filename == __file__ and bare["alpha_deg"] == 0.26
+    for slip, words in (("15", r"'15' has no unit"), ("15 kg", "not of angle"), ([0, 5, 10], "pivot's alpha"),
+                        (120, "outside 0–90")):
+        with pytest.raises(InputError, match=words):
+            windtunnel.analyze(alpha_rocket, alpha=slip)
+    for field, value in (("alpha", 15), ("alpha_deg", 15.0)):   # pivot's grid given one angle, as analyze takes
+        with pytest.raises(InputError, match=rf"{field}: is pivot's α grid in .*not one angle.*analyze\(alpha=15\)"):
+            windtunnel.pivot(alpha_rocket, **{field: value})

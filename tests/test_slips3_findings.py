@@ -95,11 +95,13 @@ def test_an_alpha_in_radians_is_said_in_degrees_to_a_hundredth(tmp_path):
 
 def test_an_alpha_grid_in_radians_that_reads_as_degrees_is_warned_of_and_one_made_in_radians_is_not():
     rocket = windtunnel.load(ALPHA)
-    with pytest.warns(windtunnel.UnitWarning, match=r"alpha \[0, 0.1, .*\] is read in radians \(0–85.94°\), but "
-                                                   r"reads as degrees too \(0–1.5°\): for degrees give alpha_deg="):
-        windtunnel.pivot(rocket, alpha=np.linspace(0, 1.5, 16), pivots=20)
-    with warnings.catch_warnings():
+    with pytest.warns(windtunnel.UnitWarning, match=r"alpha \[0, 0.5, 1, 1.5\] is read in radians \(0–85.94°\), "
+                                                   r"but reads as degrees too \(0–1.5° in whole and half degrees\): "
+                                                   r"for degrees give alpha_deg="):
+        windtunnel.pivot(rocket, alpha=[0, 0.5, 1, 1.5], pivots=20)
+    with warnings.catch_warnings():   # (a grid in tenths of a radian is one in radians: api3's correction)
         warnings.simplefilter("error", windtunnel.UnitWarning)
+        windtunnel.pivot(rocket, alpha=np.linspace(0, 1.5, 16), pivots=20)
         windtunnel.pivot(rocket, alpha=np.linspace(0, np.pi / 2, 16), pivots=20)
         windtunnel.pivot(rocket, alpha=np.radians(np.arange(0, 91, 5)), pivots=20)
         windtunnel.pivot(rocket, alpha_deg=np.linspace(0, 1.5, 16), pivots=20)   # (its name says degrees)

@@ -128,9 +128,10 @@ def _writable(path, design, rocket=None, field: str = "path") -> None:
 @_named_options
 def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None, alpha: float | None = None):
     """The static analysis (``analysis.analyze``): CG, Barrowman CP, margins at launch and burnout and the margins'
-    verdict, at ``mach``; ``cg`` a measured balance point (m from the nose tip), ``alpha`` (degrees) adds the CP
-    there, ``thresholds`` a ``stability.Thresholds`` (the verdict's margin band). Not whether it may fly:
-    ``assess`` gives analyze's checks and go / no-go.
+    verdict, at ``mach``; ``cg`` a measured balance point (m from the nose tip), ``alpha`` (degrees) one angle
+    of attack whose CP it adds: a bare number is degrees, as analyze --alpha reads it, where pivot's ``alpha`` grid
+    is radians; write the unit, "15 deg" or "0.26 rad", to say which, ``thresholds`` a ``stability.Thresholds`` (the verdict's
+    margin band). Not whether it may fly: ``assess`` gives analyze's checks and go / no-go.
 
         >>> import windtunnel
         >>> windtunnel.analyze("examples/alpha.toml").verdict
@@ -146,12 +147,9 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
     if cg is not None:   # (a mesh's own mass placed to balance there, as analyze --cg places it)
         from .inputs.mesh.construction import measured
         rocket = measured(rocket, cg, str(rocket.source or ""), "cg")
-    alpha = None if alpha is None else number(alpha, "alpha", "alpha", "an angle of attack in degrees")
-    from .units import bare_radians
-    if alpha is not None and bare_radians(alpha, math.pi / 2):   # as analyze --alpha 0.26 says it
-        from .api_args import unit_warning
-        unit_warning(f"alpha={alpha:g} is read in degrees, as analyze --alpha reads it, but reads as radians too "
-                     f"({alpha:g} rad = {math.degrees(alpha):.4g}°): for that give alpha={math.degrees(alpha):.3g}")
+    if alpha is not None:
+        from .api_args import attack_angle
+        alpha = attack_angle(alpha)   # degrees, or with its unit ("0.26 rad"), as analyze --alpha
     return analyze_rocket(rocket, mach=mach, cg=cg, alpha=alpha,
                           thresholds=Thresholds() if thresholds is None else held(thresholds))
 
@@ -160,8 +158,9 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
 def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None,
           alpha_deg=None):
     """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads (the ``windtunnel.pivot``
-    module's call): ``alpha`` in radians or ``alpha_deg`` in degrees, ``displacements`` in degrees or each with its
-    unit ("0.5 deg"); ``run`` holds each argument."""
+    module's call): ``alpha`` in radians (the α grid, as every angle the model holds) or ``alpha_deg`` in degrees
+    (``analyze``'s one ``alpha`` is degrees, as --alpha), ``displacements`` in degrees or each with its unit
+    ("0.5 deg"); ``run`` holds each argument."""
     from .model import Rocket
     from .pivot import run
     return run(design if isinstance(design, Rocket) else _rocket(design), alpha, pivots, displacements, mach,

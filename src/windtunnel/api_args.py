@@ -220,6 +220,12 @@ def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_
     import numpy as np
 
     from . import limits
+    for field, value in (("alpha", alpha), ("alpha_deg", alpha_deg)):
+        if isinstance(value, (Real, str)) and not isinstance(value, bool):   # one angle, as analyze takes
+            unit = "radians" if field == "alpha" else "degrees"
+            raise InputError("", field, f"is pivot's α grid in {unit}, a list rising from 0, not one angle (got "
+                                        f"{value!r}): alpha=numpy.radians(range(0, 91, 5)) or alpha_deg=range(0, 91, "
+                                        f"5); analyze(alpha=15) takes one angle, in degrees"[:300])
     if alpha_deg is not None:
         if alpha is not None:
             raise InputError("", "alpha_deg", "give the α grid once: alpha in radians or alpha_deg in degrees")
@@ -272,18 +278,48 @@ def pivot_grid(rocket, alpha, pivots, displacements, default_angles: int, alpha_
 
 
 def _grid_reads_as_degrees(alpha) -> None:
-    """A ``UnitWarning`` where an α grid in radians (``alpha``) reads as degrees as readily: every angle a round
-    hundredth below π/2 (numpy.linspace(0, 1.5, 16): 0–86°, or the 0–1.5° of --alpha 0:1.5:0.1?), its end no π/2.
-    A grid made in radians (np.radians(range(0, 91, 5)), np.linspace(0, np.pi / 2, 16)) is not so round."""
+    """A ``UnitWarning`` where an α grid in radians (``alpha``, below π/2: one past it is refused) is likelier one in
+    degrees: every angle a whole or half degree read so ([0, 0.5, 1, 1.5]: 0–86° in steps of 29°, or 0–1.5° in
+    half-degree steps, as a grid in degrees is typed). Grids in radians' own steps (numpy.linspace(0, 1.2, 13), a
+    tenth of a radian; numpy.radians(range(0, 91, 5)); numpy.linspace(0, numpy.pi / 2, 16)) are not asked: a pivot
+    map over 0–1.2° is rarer than one over 0–69°."""
     import numpy as np
-    from .units import radian_end
-    round_hundredths = np.allclose(alpha * 100, np.round(alpha * 100), rtol=0, atol=1e-9)
-    if alpha.size < 2 or not round_hundredths or radian_end(alpha[-1]) or not 0 < alpha[-1] <= math.pi / 2:
+    half_degrees = np.allclose(alpha * 2, np.round(alpha * 2), rtol=0, atol=1e-9)
+    if alpha.size < 2 or not half_degrees or not 0 < alpha[-1] <= math.pi / 2:
         return
     said = values_said(alpha[:6]).rstrip("]") + (", …]" if alpha.size > 6 else "]")
     unit_warning(f"alpha {said} is read in radians (0–{math.degrees(alpha[-1]):.4g}°), but reads as degrees too "
-                 f"(0–{alpha[-1]:g}°): for degrees give alpha_deg={said} (radians meant: a grid ending at "
-                 f"numpy.pi / 2 is not asked, or filter windtunnel.UnitWarning)")
+                 f"(0–{alpha[-1]:g}° in whole and half degrees): for degrees give alpha_deg={said} (radians meant: "
+                 f"filter windtunnel.UnitWarning)")
+
+
+def attack_angle(value, field: str = "alpha") -> float:
+    """``analyze``'s one angle of attack in degrees, as analyze --alpha takes it (0–90°): a bare number of degrees
+    (its documented meaning), or a string with its unit ("15 deg", "0.26 rad"). A bare fraction that reads as
+    radians (0.26: 14.9°) is read in degrees and said in a ``UnitWarning``, as --alpha 0.26 warns; a grid is pivot's
+    (radians), refused naming it."""
+    from . import limits
+    from .units import UnitError, bare_radians, parse, split
+    if isinstance(value, str):
+        try:
+            degrees = parse(value, "angle", "deg")
+            number, unit = split(value, "")
+        except UnitError as exc:
+            raise InputError("", field, str(exc)) from None
+        if not unit:
+            raise InputError("", field, f"{value!r} has no unit: give a number of degrees, or its unit "
+                                        f"(\"{number:g} deg\" or \"{number:g} rad\")")
+        return limits.check("alpha", degrees, "", field)
+    if not isinstance(value, (Real, bool)) and hasattr(value, "__len__"):
+        raise InputError("", field, f"is one angle of attack, in degrees (or \"0.26 rad\"), got {value!r}"[:160]
+                         + ": a grid of them is windtunnel.pivot's alpha (radians) or alpha_deg (degrees)")
+    value = limits.check("alpha", real(value, field, 'an angle of attack in degrees, or one with its unit '
+                                                      '("0.26 rad")'), "", field)
+    if bare_radians(value, math.pi / 2):   # as analyze --alpha 0.26 says it
+        unit_warning(f"alpha={value:g} is read in degrees, as analyze --alpha reads it, but reads as radians too "
+                     f"({value:g} rad = {math.degrees(value):.4g}°): for that give alpha=\"{value:g} rad\" (or "
+                     f"{math.degrees(value):.3g}), or alpha=\"{value:g} deg\" to keep it")
+    return value
 
 
 def release(value, field: str) -> float:
