@@ -84,3 +84,25 @@ def test_analyze_alpha_takes_its_unit_and_a_bare_number_stays_degrees(alpha_rock
     for field, value in (("alpha", 15), ("alpha_deg", 15.0)):   # pivot's grid given one angle, as analyze takes
         with pytest.raises(InputError, match=rf"{field}: is pivot's α grid in .*not one angle.*analyze\(alpha=15\)"):
             windtunnel.pivot(alpha_rocket, **{field: value})
+
+
+def test_a_bare_fraction_is_read_alike_by_infill_and_turbulence(run_cli):
+    """--turbulence 0.3 was read as 30 % with a warning where --infill 0.2 was refused: one rule now, a bare number
+    below 1 is a fraction, read so and said; --infill 0.2 builds the print --infill 20 builds (its mass and margin),
+    and load(infill=0.2) the one load(infill=20) does, said in a UnitWarning."""
+    import json
+    mesh, extras = ROOT / "meshes" / "alpha.stl", ROOT / "meshes" / "extras" / "alpha.toml"
+    build = ("analyze", mesh, "--units", "mm", "--material", "PLA", "--wall", "1.2 mm", "--with", extras, "--json")
+    code, out, err = run_cli(*build, "--infill", "0.2")
+    assert code == 0 and "--infill 0.2 is read as the fraction 20 %" in err and "write 20% (or 20)" in err, err
+    code20, out20, err20 = run_cli(*build, "--infill", "20")
+    assert code20 == 0 and "fraction" not in err20
+    fraction, percent = json.loads(out), json.loads(out20)
+    assert fraction == percent   # (the whole document: margins, mass, build, warnings)
+    code, _, err = run_cli("analyze", ALPHA, "--wind", "5 m/s", "--turbulence", "0.3")
+    assert code == 0 and "--turbulence 0.3 is read as the fraction 30 %" in err
+    with pytest.warns(UnitWarning, match=r"load: infill 0.2 is read as the fraction 20 %"):
+        bare = windtunnel.load(mesh, wall="1.2 mm", infill=0.2, material="PLA")
+    for same in (20, "20%"):
+        assert windtunnel.analyze(windtunnel.load(mesh, wall="1.2 mm", infill=same, material="PLA")).launch.mass \
+            == windtunnel.analyze(bare).launch.mass

@@ -289,9 +289,11 @@ def test_a_density_in_g_per_cm3_is_an_error_that_says_so(run_cli, write_design):
 
 
 def test_an_infill_as_a_fraction_is_an_error_that_says_so(run_cli):
-    """--infill 0.2 (a slicer's 20 %) printed the mesh hollow: GO at 1.27 cal where 20 % gives 1.64."""
+    """--infill 0.2 (a slicer's 20 %) printed the mesh hollow: GO at 1.27 cal where 20 % gives 1.64. A bare 0.2 is
+    now read as the fraction 20 %, said, as --turbulence reads a bare 0.3 (test_api3_findings); 0.2 % written so is
+    next to none, refused."""
     mesh = ROOT / "meshes" / "alpha.stl"
-    line = error_line(run_cli, "analyze", mesh, "--wall", "1.2 mm", "--infill", "0.2")
+    line = error_line(run_cli, "analyze", mesh, "--wall", "1.2 mm", "--infill", "0.2%")
     assert line.endswith("--infill: is a percentage (0–100): 0.2 % is next to none; for 20 % give --infill 20 "
                          "(no infill: 0)")
     for fine in ("0", "1%", "20"):   # (a bare 1 is asked: 1 %, or a slicer's 1.0? test_slips2_findings)

@@ -45,6 +45,7 @@ def load(path, **options):
     from .plausibility.size import refuse_implausible
     from .errors import InputError
     _path(path, "path", "a file path (.toml, .stl, .obj, .ply, .3mf or .ork)")
+    _infill_percent(options)
     try:
         motors = options.pop("motors", None)
         if motors is None or isinstance(motors, dict):   # (a dict: the readers' own, of Motors by stage)
@@ -69,6 +70,24 @@ def load(path, **options):
                          f'where the rest of the API is SI ({si}): write {field}="{value:g} {unit}" to keep it, or '
                          f'{field}="{value:g} {si}" if that was meant')
     return rocket
+
+
+def _infill_percent(options: dict) -> None:
+    """``load``'s ``infill`` as --infill reads it: a percentage, "20%" or a bare 20; a bare number below 1 a
+    fraction (0.2: 20 %, a slicer's), read so and said in a ``UnitWarning``, as every percentage's is."""
+    from .units import fraction_said, percent
+    infill = options.get("infill")
+    if isinstance(infill, str):
+        try:
+            number, signed = percent(infill)
+        except ValueError:
+            return   # (the reader refuses it, naming the argument)
+        if signed:
+            options["infill"] = number
+    elif isinstance(infill, Real) and not isinstance(infill, bool) and 0 < infill < 1:
+        from .api_args import unit_warning
+        options["infill"], note = fraction_said("infill", f"{infill:g}", infill)
+        unit_warning(f"load: {note}")
 
 
 _ARGUMENTS = {"--with": "extras", "--motor": "motors", **{f"--{name}": name for name in (

@@ -192,6 +192,14 @@ def percent(raw) -> tuple[float, bool]:
     return float(raw), False
 
 
+def fraction_said(option: str, shown: str, fraction: float) -> tuple[float, str]:
+    """(the percentage, the warning) of a percentage option's bare number below 1, read as a fraction as every such
+    option reads it (--turbulence 0.3 is 30 %, --infill 0.2 is 20 %: a slicer's and OpenRocket's way of writing it)."""
+    percent = float(f"{100 * fraction:.12g}")   # (0.2 × 100 is 20.000000000000004)
+    return percent, (f"{option} {shown} is read as the fraction {percent:g} %, as a bare number below 1 is for every "
+                     f"percentage; write {percent:g}% (or {percent:g}) to say so")
+
+
 def height_text(metres: float) -> str:
     """A height above the ground as shown, to 0.1 m: "10.1 m" for the 33 ft (10.0584 m) of an anemometer, "10 m"."""
     return f"{round(metres, 1):g} m"

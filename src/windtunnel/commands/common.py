@@ -32,7 +32,7 @@ class Finite(click.FloatRange):
 
 class Percent(Finite):
     """A percentage, "20%" or a bare 20, in percent: the sign read as --turbulence reads it (``units.percent``), a
-    bare number from 1 up a percentage as there (one below 1 is the caller's: --infill refuses a slicer's 0.2)."""
+    bare number from 1 up a percentage as there (one below 1 is the caller's: --infill reads 0.2 as 20 %, said)."""
     name = "percentage"
 
     def convert(self, value, param, ctx):
@@ -45,17 +45,21 @@ class Percent(Finite):
 
 
 class Infill(Percent):
-    """--infill: a ``Percent``, but a bare 1 is asked, not read as 1 %: it is a slicer's fraction 1.0 for a solid
-    print as surely as a percentage (below 1 a fraction is refused, inputs/mesh/load.checked_options); "1%" is 1 %."""
+    """--infill: a ``Percent`` by --turbulence's rule: a bare number below 1 is a fraction, 0.2 for 20 % (a slicer's),
+    read so and said in a warning; a bare 1 is asked, not read as 1 %: it is a slicer's fraction 1.0 for a solid print
+    as surely as a percentage (--turbulence's 1 is 1 %: 100 % is past its range); "1%" is 1 %."""
 
     def convert(self, value, param, ctx):
         try:
-            bare = isinstance(value, str) and not units.percent(value)[1] and float(value) == 1
+            number, signed = units.percent(value) if isinstance(value, str) else (None, True)
         except ValueError:
-            bare = False
-        if bare:
+            number, signed = None, True
+        if not signed and number == 1:
             self.fail(f"{value!r} is 1 %, or a slicer's fraction 1.0 for 100 % (a solid print)?: write \"1%\" or "
                       "100", param, ctx)
+        if not signed and 0 < number < 1:
+            value, note = units.fraction_said("--infill", value.strip(), number)
+            click.echo(f"windtunnel: warning: {note}", err=True)
         return super().convert(value, param, ctx)
 
 
