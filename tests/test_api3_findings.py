@@ -106,3 +106,29 @@ def test_a_bare_fraction_is_read_alike_by_infill_and_turbulence(run_cli):
     for same in (20, "20%"):
         assert windtunnel.analyze(windtunnel.load(mesh, wall="1.2 mm", infill=same, material="PLA")).launch.mass \
             == windtunnel.analyze(bare).launch.mass
+
+
+def test_a_batch_row_says_its_warnings_in_words(run_cli, tmp_path):
+    """A batch row carried a warnings count and no text: its warning_text now holds them, each of analyze --json's
+    warnings and its warning checks' messages of that file, in the CSV and JSON, not on the terminal."""
+    import csv
+    import json
+    mesh, ork = ROOT / "meshes" / "alpha.stl", ROOT.parent / "shared" / "reference" / "openrocket"
+    files = [ALPHA, mesh, *(sorted(ork.glob("a-simple*.ork")))]
+    code, out, err = run_cli("batch", *files, "--json", "--workers", "1")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    for path, row in zip(files, rows):
+        code, own, _ = run_cli("analyze", path, "--json")
+        analyzed = json.loads(own)
+        said = analyzed["warnings"] + [f"{c['name']}: {c['message']}" for c in analyzed["checks"]
+                                       if c["status"] == "warn"]
+        assert row["warning_text"] == " | ".join(said), path
+        assert len(analyzed["warnings"]) == row["warning_count"]
+    assert "units: assumed mm" in rows[1]["warning_text"] and "motor: No motor in the design" in rows[1]["warning_text"]
+    assert rows[0]["warning_text"] == ""
+    table = tmp_path / "rows.csv"
+    code, shown, _ = run_cli("batch", *files, "-o", table, "--workers", "1")
+    assert code == 0 and "warning_text" not in shown and "units: assumed" not in shown
+    written = list(csv.DictReader(table.open(encoding="utf-8")))
+    assert [r["warning_text"] for r in written] == [r["warning_text"] for r in rows]

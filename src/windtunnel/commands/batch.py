@@ -94,7 +94,8 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     if as_json:
         click.echo(to_json(document))
     else:
-        click.echo(study_table(rows, columns(rows, first), list(first), output, files=True))
+        shown = [n for n in columns(rows, first) if n != "warning_text"]   # (sentences: the CSV's and JSON's)
+        click.echo(study_table(rows, shown, list(first), output, files=True))
     if output or report_dir:
         wrote = " and ".join(p for p in (output, report_dir and f"the reports in {report_dir}") if p)
         click.echo(wrote_line(wrote, rows, "files"), err=True)

@@ -209,8 +209,8 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         given = options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}
         if options.motors:   # analyze's own judgement of FILE --motor M (its other .ork configurations not flown on M)
             rocket, result, motor = on_motor(path, given, options)
-            return _with_report({"name": rocket.name, **analysis_row(result), "motor": motor}, path, report, given,
-                                options, "")
+            return _with_report({"name": rocket.name, **analysis_row(result), "motor": motor,
+                                 "warning_text": warning_text(result)}, path, report, given, options, "")
         rocket = load(path, **given)
         refuse_implausible(rocket, str(path), "units" in given)   # what analyze refuses is this row's error
         if path.suffix.lower() == ".toml":   # a design's own [launch] rail and site, as analyze
@@ -227,11 +227,19 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
                                      min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs
         return {"name": "", "error": failure(exc)}
-    row = {"name": rocket.name, **analysis_row(result)}
+    row = {"name": rocket.name, **analysis_row(result), "warning_text": warning_text(result)}
     if cell:   # a warning of its row, counted with the others
         row["other_configurations"] = cell
         row["warning_count"] += 1
     return _with_report(row, path, report, given, options, others)
+
+
+def warning_text(result) -> str:
+    """A row's warnings in words, so a teacher sees why without rerunning the file: the reader's and analyze's own
+    (``result.warnings``, the ``warning_count``), then each check that warns, by name (``warned_checks``), as
+    analyze prints them, joined by " | " ("" for none)."""
+    checks = [f"{c.name}: {c.message}" for c in result.checks if c.status == "warn"]
+    return " | ".join([*result.warnings, *checks])
 
 
 def _with_report(row: dict, path: Path, report: Path | None, given: dict, options: BatchOptions, others) -> dict:

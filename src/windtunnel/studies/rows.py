@@ -18,7 +18,7 @@ ANALYSIS_COLUMNS = ("motor_configuration", "other_configurations", "ready", "ver
                     "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count", "incomplete")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
 # A batch row's, each in every row (null where a file failed): a script reads row["ready"] of any batch
-BATCH_COLUMNS = ANALYSIS_COLUMNS + RAIL_COLUMNS
+BATCH_COLUMNS = ANALYSIS_COLUMNS + RAIL_COLUMNS + ("warning_text",)
 FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed", "descent_rate")
 
 
@@ -129,7 +129,7 @@ def columns(rows: list[dict], first: tuple[str, ...], always: tuple[str, ...] = 
     """``first`` (the inputs), then the result columns any row has or ``always`` names, in table order (a batch's
     ``report`` path last), then ``error``."""
     present = set().union(*rows, always) if rows else set(always)
-    results = [c for c in ANALYSIS_COLUMNS + RAIL_COLUMNS + FLIGHT_COLUMNS + ("report",) if c in present]
+    results = [c for c in ANALYSIS_COLUMNS + RAIL_COLUMNS + FLIGHT_COLUMNS + ("warning_text", "report") if c in present]
     return [*first, *results, "error"]
 
 
