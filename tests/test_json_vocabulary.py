@@ -214,7 +214,8 @@ def test_a_study_row_names_each_number_as_the_nested_document_does(docs):
     row = {c: v for c, v in row.items() if v is not None}   # (every batch row has every column: null, none here)
     shared = [c for c in row if c in nested]
     own = set(row) - set(shared)
-    assert own <= {"file", "min_margin_cal", "warning_count", "failed_checks", "warned_checks", "error"}, own
+    assert own <= {"file", "min_margin_cal", "warning_count", "warning_text", "failed_checks", "warned_checks",
+                   "error"}, own
     assert len(shared) >= 12
     for c in shared:
         assert same(row[c], nested[c]), c
@@ -222,6 +223,8 @@ def test_a_study_row_names_each_number_as_the_nested_document_does(docs):
     assert {"ready", "envelope_max_crosswind", "envelope_alpha_limit_deg"} <= set(shared)
     for column, status in (("failed_checks", "fail"), ("warned_checks", "warn")):
         assert row[column].split() == [c["name"] for c in docs["analyze"]["checks"] if c["status"] == status]
+    assert row["warning_text"] == " | ".join(docs["analyze"]["warnings"] + [
+        f"{c['name']}: {c['message']}" for c in docs["analyze"]["checks"] if c["status"] == "warn"])
 
 
 def test_a_dispersion_row_names_the_flight_as_fly_does(docs):
