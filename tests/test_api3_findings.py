@@ -132,3 +132,67 @@ def test_a_batch_row_says_its_warnings_in_words(run_cli, tmp_path):
     assert code == 0 and "warning_text" not in shown and "units: assumed" not in shown
     written = list(csv.DictReader(table.open(encoding="utf-8")))
     assert [r["warning_text"] for r in written] == [r["warning_text"] for r in rows]
+
+
+DESIGN = """name = "fit"
+units = {{ length = "{u}", mass = "g" }}
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = {nose}
+diameter = {d}
+thickness = {wall}
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = {body}
+diameter = {d}
+thickness = {wall}
+material = "cardboard"
+[[component]]
+kind = "body"
+name = "tail"
+length = {tail}
+diameter = {d}
+thickness = {wall}
+material = "cardboard"
+[[fins]]
+kind = "trapezoidal"
+count = 3
+root_chord = {chord}
+tip_chord = {tip}
+span = {span}
+sweep = {tip}
+thickness = {fin}
+material = "balsa"
+[motor]
+designation = "G80"
+mount_diameter = {bore}
+[recovery]
+kind = "parachute"
+diameter = {chute}
+cd = 0.8
+"""
+
+
+@pytest.mark.parametrize("unit", ["mm", "cm", "m", "in", "ft"])
+@pytest.mark.parametrize("off", [-1e-5, 2e-5])   # m: the tail tube a hundredth of a mm short, the bore 0.02 mm wide
+def test_a_motor_fit_says_its_two_numbers_apart_where_they_differ(tmp_path, unit, off):
+    """A cm design's motor-fit warning read "12.4 cm" beside "12.4 cm" for a motor 0.01 mm longer than its tube:
+    in every unit, a finding's value and limit differ as text wherever its two numbers (number, bound) differ."""
+    import re
+    from windtunnel import units
+    from windtunnel.plausibility.motor_mount import motor_fit
+    motor_length, motor_d = 0.124, 0.029   # (the bundled G80's, checked below)
+    sizes = dict(nose=0.15, body=0.4, tail=motor_length + min(off, 0.0), d=0.041, wall=0.0005, chord=0.08,
+                 tip=0.04, span=0.06, fin=0.003, chute=0.6, bore=motor_d + max(off, 0.0))
+    path = tmp_path / f"fit_{unit}.toml"
+    path.write_text(DESIGN.format(u=unit, **{k: f"{units.to(v, unit):.9g}" for k, v in sizes.items()}))
+    rocket = windtunnel.load(path)
+    assert rocket.motor.motor.length == pytest.approx(motor_length) and rocket.motor.motor.diameter == motor_d
+    (fit,) = motor_fit(rocket)
+    assert fit.status == ("warn" if off < 0 else "pass") and abs(fit.number - fit.bound) > 5e-6
+
+    def shown(text: str) -> str:   # the number in the file's unit ("29 mm (1.142 in) motor": 1.142)
+        return re.findall(rf"([0-9.e+-]+) {unit}\b", text)[-1]
+    assert shown(fit.value) != shown(fit.limit), (fit.value, fit.limit)

@@ -51,6 +51,13 @@ def apart_digits(unit: str, a: float, b: float, least: int = 4) -> int:
     return next((n for n in range(least, 7) if said(a, n) != said(b, n)), least)   # (the same: as few as any)
 
 
+def _apart(rocket: Rocket, a: float, b: float) -> tuple[str, str]:
+    """Lengths ``a`` and ``b`` (m) in the rocket's unit, each with the digits that tell them apart (``apart_digits``):
+    a motor 0.01 mm longer than its 12.399 cm tube was "12.4 cm" beside "12.4 cm"."""
+    n = apart_digits(rocket.length_unit, a, b)
+    return _text_in(rocket.length_unit, a, n), _text_in(rocket.length_unit, b, n)
+
+
 def holding_tube(body: tuple[BodySegment, ...], x0: float, x1: float) -> BodySegment | None:
     """The body tube of ``body`` (the rocket's, or a pod's) that holds the motor spanning ``x0``…``x1``: the one
     it lies along the most (a motor that overhangs its mount ends in a tail piece behind it), else the last one
@@ -150,10 +157,11 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     if (hanging := _hanging_out(rocket, mount, name)) is not None:
         out.append(hanging)
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:
-        out.append(Finding("motor_fit", "warn", _text(rocket, motor.length), _text(rocket, tube.length),
-                           f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches "
+        long, tube_long = _apart(rocket, motor.length, tube.length)
+        out.append(Finding("motor_fit", "warn", long, tube_long,
+                           f"the {motor.designation} ({long} long) reaches "
                            f"{_text(rocket, tube.x0 - (mount.x_aft - motor.length))} forward of '{tube.name}', the "
-                           f"{_text(rocket, tube.length)} tube it sits in", motor.length, tube.length, "m", "at_most"))
+                           f"{tube_long} tube it sits in", motor.length, tube.length, "m", "at_most"))
     if (whole := _file_unit_slip(rocket, motor, bore, where)) is not None:
         out.append(Finding("motor_fit", "fail", value, limit, f"the {d} {name} sits in {where} ({_text(rocket, bore)}"
                            f"), {bore / motor.diameter:.3g} times its width, where none is built over "
@@ -192,9 +200,10 @@ def _hanging_out(rocket: Rocket, mount, name: str) -> Finding | None:
     held = max(mount.mount_aft - fore, 0.0)
     if held >= HELD_SHARE * motor.length:
         return None
-    return Finding("motor_fit", "warn", f"{_text(rocket, held)} held", f"≥ {_text(rocket, HELD_SHARE * motor.length)}",
+    held_said, half = _apart(rocket, held, HELD_SHARE * motor.length)
+    return Finding("motor_fit", "warn", f"{held_said} held", f"≥ {half}",
                    f"the {name} stands {_text(rocket, mount.x_aft - mount.mount_aft)} out behind its mount: "
-                   f"{_text(rocket, held)} of its {_text(rocket, motor.length)} held, its aft end "
+                   f"{held_said} of its {_text(rocket, motor.length)} held, its aft end "
                    f"{_text(rocket, mount.x_aft - tail)} behind the airframe's aft end; is the mount's overhang off?",
                    held, HELD_SHARE * motor.length, "m", "at_least")
 
@@ -282,8 +291,9 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
     fit = "it does not fit (a longer mount, or a shorter motor)" if blocked else \
         "it stands out into the tube ahead: check that nothing there is in its way and that a thrust ring or " \
         "retainer takes its thrust (or fly a longer mount)"
-    return Finding("motor_fit", "fail" if blocked else "warn", _text(rocket, mount.motor.length),
-                   f"≤ {_text(rocket, room)}", f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
+    long, mount_long = _apart(rocket, mount.motor.length, room)
+    return Finding("motor_fit", "fail" if blocked else "warn", long,
+                   f"≤ {mount_long}", f"the {name} ({long} long) reaches "
                    f"{_text(rocket, fore - front)} forward of the fore end of its motor mount tube "
                    f"({_text(rocket, fore)} from the nose tip): {fit}{into}{_mount_length_slip(rocket, mount, room)}",
                    mount.motor.length, room, "m", "at_most")
@@ -418,25 +428,26 @@ def _nozzle_inside(rocket: Rocket, mount, aft_end: str = "") -> list[Finding]:
     if last is None or mount.pod is not None or not last.x1 - mount.x_aft > mount.motor.diameter:
         return []
     inside = last.x1 - mount.x_aft
+    inside_said, width = _apart(rocket, inside, mount.motor.diameter)
     tail = (aft_end or "the tail") if last.x1 >= rocket.length - 1e-9 else f"the aft end of '{last.name}'"
-    said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}: its exhaust would "
+    said = (f"the {mount.motor.designation}'s nozzle is {inside_said} ahead of {tail}: its exhaust would "
             "fill the tube; ")
     seat = rocket.mesh.motor_seat() if rocket.mesh is not None else None
     if seat is not None and abs(seat - mount.x_aft) < 1e-5:   # placed at the aft end of the mesh's own mount
-        return [Finding("motor_fit", "warn", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}",
-                        f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}, where "
+        return [Finding("motor_fit", "warn", inside_said, f"≤ {width}",
+                        f"the {mount.motor.designation}'s nozzle is {inside_said} ahead of {tail}, where "
                         "the mesh's motor mount ends, recessed (the motor is placed in it): its exhaust would fill "
                         "the tube behind it; a mount drawn short?", inside, mount.motor.diameter, "m", "at_most")]
     # a design's [motor] position, or a mesh's --with file's
     design = rocket.source.lower().endswith(".toml") or rocket.mesh is not None
     flush = _front_read(rocket, mount, last, aft_end) if design else None
     if flush is not None:
-        return [Finding("motor_fit", "fail", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}",
-                        f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}, and "
+        return [Finding("motor_fit", "fail", inside_said, f"≤ {width}",
+                        f"the {mount.motor.designation}'s nozzle is {inside_said} ahead of {tail}, and "
                         + flush, inside, mount.motor.diameter, "m", "at_most")]
     said += ("is `position` its front or middle? [motor] position is its aft end from the nose tip" if design
              else "is its mount's position or overhang off?")
-    return [Finding("motor_fit", "warn", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}", said,
+    return [Finding("motor_fit", "warn", inside_said, f"≤ {width}", said,
                     inside, mount.motor.diameter, "m", "at_most")]
 
 
