@@ -196,3 +196,28 @@ def test_a_motor_fit_says_its_two_numbers_apart_where_they_differ(tmp_path, unit
     def shown(text: str) -> str:   # the number in the file's unit ("29 mm (1.142 in) motor": 1.142)
         return re.findall(rf"([0-9.e+-]+) {unit}\b", text)[-1]
     assert shown(fit.value) != shown(fit.limit), (fit.value, fit.limit)
+
+
+def test_a_rocket_built_in_code_with_a_part_missing_or_of_the_wrong_kind_is_one_input_error(alpha_rocket):
+    """MotorMount(None, x_aft=…) was an AttributeError from deep inside api_rocket; a string among the body, a
+    number for the recovery, a tuple for a MassItem likewise or worse; a Rocket built in mm (a 270 m rocket) was
+    analysed as one. Each is one InputError naming the part, as load refuses a file's."""
+    from dataclasses import replace
+    from windtunnel import MotorMount
+    slips = {"Rocket.motor.motor": dict(motor=MotorMount(None, x_aft=0.27)),
+             r"Rocket.body\[1\]": dict(body=(alpha_rocket.body[0], "tube")),
+             "Rocket.recovery": dict(recovery=0.3),
+             r"Rocket.masses\[0\]": dict(masses=(("chute", 0.01, 0.1),)),
+             "Rocket.motor": dict(motor=alpha_rocket.motor.motor)}
+    for field, change in slips.items():
+        for call in (windtunnel.analyze, windtunnel.pivot, windtunnel.fly):
+            with pytest.raises(InputError, match=rf"^examples/alpha.toml: {field}: expected a windtunnel\.|"
+                                                 rf"{field}: expected a windtunnel\."):
+                call(replace(alpha_rocket, **change))
+    in_mm = replace(alpha_rocket, source="", body=tuple(replace(s, x0=s.x0 * 1000, length=s.length * 1000,
+                                                                    r_fore=s.r_fore * 1000, r_aft=s.r_aft * 1000)
+                                                          for s in alpha_rocket.body), fins=(), lugs=(), motor=None,
+                    masses=(), recovery=None)
+    for call in (windtunnel.analyze, windtunnel.pivot):
+        with pytest.raises(InputError, match=r"length: the rocket is 2.7e\+05 mm long, outside the 0.05–20 m"):
+            call(in_mm)

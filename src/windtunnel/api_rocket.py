@@ -13,6 +13,8 @@ from .shapes import SHAPES
 
 KINDS = ("nose", "body", "transition")
 PARTS = ("body", "fins", "masses", "lugs", "tube_fins", "pods")   # a Rocket's tuples of parts
+PART_KINDS = {"body": "BodySegment", "fins": "FinSet", "masses": "MassItem", "lugs": "LaunchLug",
+              "tube_fins": "TubeFinSet", "pods": "Pod"}   # the model's class of each (model.py)
 # m: how far a body's segment may start from where the one ahead ends (every loaded input's meet exactly)
 JOINT = 1e-6
 # a fin set's body_radius against the body's radius at its mid-root, as the readers take it (the loaded inputs:
@@ -63,6 +65,8 @@ def checked(rocket):
             _body(pod.body, f"{where}.body", file)
         for k, fins in enumerate(pod.fins):
             _fins(fins, f"{where}.fins[{k}]", file, pod.body, measured)
+    from .plausibility.size import refuse_implausible
+    refuse_implausible(rocket, file)   # as load: a length no rocket has (one built in mm: 270 m long), or too heavy
     return rocket
 
 
@@ -70,11 +74,19 @@ def _frozen(rocket, file: str) -> None:
     """A Rocket is frozen, and what an analysis works out of it is kept with it: a list in it (``masses=[…]``)
     appended to after one analysis was not seen by the next. Its hash is what finds a list anywhere in it; a
     generator (``masses=(m for m in …)``) hashes, but is used up by the first pass over it."""
+    from . import model
     for name in PARTS:
         value = getattr(rocket, name)
         if not isinstance(value, tuple):
             raise InputError(file, f"Rocket.{name}", f"is a {type(value).__name__}: a Rocket's parts are a tuple "
                                                      "(give tuple(…))")
+        for i, part in enumerate(value):   # (a str or a MassItem among the body failed deep inside, naming no part)
+            _kind(part, getattr(model, PART_KINDS[name]), f"Rocket.{name}[{i}]", file)
+    for name, kind in (("motor", "MotorMount"), ("recovery", "Recovery"), ("drogue", "Recovery")):
+        if getattr(rocket, name) is not None:
+            _kind(getattr(rocket, name), getattr(model, kind), f"Rocket.{name}", file)
+    if rocket.motor is not None:   # (MotorMount(None, x_aft): an AttributeError)
+        _kind(rocket.motor.motor, model.Motor, "Rocket.motor.motor", file)
     try:
         hash(rocket)
     except TypeError:
@@ -88,6 +100,14 @@ def _frozen(rocket, file: str) -> None:
                                      "their points are tuples (what is worked out of a Rocket is kept with it, so a "
                                      "list changed after an analysis would not be seen): give tuple(…)") from None
         raise
+
+
+def _kind(part, kind, at: str, file: str) -> None:
+    """Refuse a ``part`` that is no ``kind`` (windtunnel's class of it), naming where it is."""
+    if not isinstance(part, kind):
+        from . import __all__ as api
+        named = f"windtunnel.{kind.__name__}" if kind.__name__ in api else f"windtunnel.model.{kind.__name__}"
+        raise InputError(file, at, f"expected a {named}, got {part!r}"[:200])
 
 
 def _mutable(value) -> str:
