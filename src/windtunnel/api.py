@@ -149,8 +149,8 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
     """The static analysis (``analysis.analyze``): CG, Barrowman CP, margins at launch and burnout and the margins'
     verdict, at ``mach``; ``cg`` a measured balance point (m from the nose tip), ``alpha`` (degrees) one angle
     of attack whose CP it adds: a bare number is degrees, as analyze --alpha reads it, where pivot's ``alpha`` grid
-    is radians; write the unit, "15 deg" or "0.26 rad", to say which, ``thresholds`` a ``stability.Thresholds`` (the verdict's
-    margin band). Not whether it may fly: ``assess`` gives analyze's checks and go / no-go.
+    is radians (write the unit, "15 deg" or "0.26 rad", to say which), ``thresholds`` a ``stability.Thresholds``
+    (the verdict's margin band). Not whether it may fly: ``assess`` gives analyze's checks and go / no-go.
 
         >>> import windtunnel
         >>> windtunnel.analyze("examples/alpha.toml").verdict
