@@ -45,12 +45,13 @@ def load(path, **options):
     from .plausibility.size import refuse_implausible
     from .errors import InputError
     _path(path, "path", "a file path (.toml, .stl, .obj, .ply, .3mf or .ork)")
+    _infill_percent(options)
     try:
         motors = options.pop("motors", None)
         if motors is None or isinstance(motors, dict):   # (a dict: the readers' own, of Motors by stage)
             rocket = read(path, **options, **({} if motors is None else {"motors": motors}))
         else:   # as --motor: "C6-5", "2=C6-0", a .eng file, for a mesh, a design or an .ork
-            from .commands.common import motored
+            from .motor_choice import motored
             from .api_args import motor_specs
             rocket = motored(Path(path), options, motor_specs(motors))
     except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
@@ -69,6 +70,24 @@ def load(path, **options):
                          f'where the rest of the API is SI ({si}): write {field}="{value:g} {unit}" to keep it, or '
                          f'{field}="{value:g} {si}" if that was meant')
     return rocket
+
+
+def _infill_percent(options: dict) -> None:
+    """``load``'s ``infill`` as --infill reads it: a percentage, "20%" or a bare 20; a bare number below 1 a
+    fraction (0.2: 20 %, a slicer's), read so and said in a ``UnitWarning``, as every percentage's is."""
+    from .units import fraction_said, percent
+    infill = options.get("infill")
+    if isinstance(infill, str):
+        try:
+            number, signed = percent(infill)
+        except ValueError:
+            return   # (the reader refuses it, naming the argument)
+        if signed:
+            options["infill"] = number
+    elif isinstance(infill, Real) and not isinstance(infill, bool) and 0 < infill < 1:
+        from .api_args import unit_warning
+        options["infill"], note = fraction_said("infill", f"{infill:g}", infill)
+        unit_warning(f"load: {note}")
 
 
 _ARGUMENTS = {"--with": "extras", "--motor": "motors", **{f"--{name}": name for name in (
@@ -128,9 +147,10 @@ def _writable(path, design, rocket=None, field: str = "path") -> None:
 @_named_options
 def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None, alpha: float | None = None):
     """The static analysis (``analysis.analyze``): CG, Barrowman CP, margins at launch and burnout and the margins'
-    verdict, at ``mach``; ``cg`` a measured balance point (m from the nose tip), ``alpha`` (degrees) adds the CP
-    there, ``thresholds`` a ``stability.Thresholds`` (the verdict's margin band). Not whether it may fly:
-    ``assess`` gives analyze's checks and go / no-go.
+    verdict, at ``mach``; ``cg`` a measured balance point (m from the nose tip), ``alpha`` (degrees) one angle
+    of attack whose CP it adds: a bare number is degrees, as analyze --alpha reads it, where pivot's ``alpha`` grid
+    is radians (write the unit, "15 deg" or "0.26 rad", to say which), ``thresholds`` a ``stability.Thresholds``
+    (the verdict's margin band). Not whether it may fly: ``assess`` gives analyze's checks and go / no-go.
 
         >>> import windtunnel
         >>> windtunnel.analyze("examples/alpha.toml").verdict
@@ -146,12 +166,9 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
     if cg is not None:   # (a mesh's own mass placed to balance there, as analyze --cg places it)
         from .inputs.mesh.construction import measured
         rocket = measured(rocket, cg, str(rocket.source or ""), "cg")
-    alpha = None if alpha is None else number(alpha, "alpha", "alpha", "an angle of attack in degrees")
-    from .units import bare_radians
-    if alpha is not None and bare_radians(alpha, math.pi / 2):   # as analyze --alpha 0.26 says it
-        from .api_args import unit_warning
-        unit_warning(f"alpha={alpha:g} is read in degrees, as analyze --alpha reads it, but reads as radians too "
-                     f"({alpha:g} rad = {math.degrees(alpha):.4g}°): for that give alpha={math.degrees(alpha):.3g}")
+    if alpha is not None:
+        from .api_args import attack_angle
+        alpha = attack_angle(alpha)   # degrees, or with its unit ("0.26 rad"), as analyze --alpha
     return analyze_rocket(rocket, mach=mach, cg=cg, alpha=alpha,
                           thresholds=Thresholds() if thresholds is None else held(thresholds))
 
@@ -160,8 +177,9 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
 def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None,
           alpha_deg=None):
     """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads (the ``windtunnel.pivot``
-    module's call): ``alpha`` in radians or ``alpha_deg`` in degrees, ``displacements`` in degrees or each with its
-    unit ("0.5 deg"); ``run`` holds each argument."""
+    module's call): ``alpha`` in radians (the α grid, as every angle the model holds) or ``alpha_deg`` in degrees
+    (``analyze``'s one ``alpha`` is degrees, as --alpha), ``displacements`` in degrees or each with its unit
+    ("0.5 deg"); ``run`` holds each argument."""
     from .model import Rocket
     from .pivot import run
     return run(design if isinstance(design, Rocket) else _rocket(design), alpha, pivots, displacements, mach,
@@ -197,8 +215,8 @@ def fly(design, launch=None, method: str = "rigid", **options):
     cg = options.pop("launch_cg", None)
     if cg is not None:   # as fly --cg: a mesh's own mass placed to balance there (its flight flies so, not only its
         # rail exit's margin); a design's CG is where its parts put it, refused in fly's words
-        from .commands.fly import no_design_cg
         from .inputs.mesh.construction import measured
+        from .refusals import no_design_cg
         if rocket.mesh is None:
             no_design_cg(rocket.source, field="launch_cg")
         rocket = measured(rocket, cg, str(rocket.source or ""), "launch_cg")
@@ -426,7 +444,7 @@ def to_json(result) -> str:
         >>> json.loads(windtunnel.to_json(windtunnel.analyze("examples/alpha.toml")))["verdict"]
         'stable'
     """
-    from .commands.common import to_json as document
+    from .plain import to_json as document
     if not callable(getattr(result, "to_dict", None)):   # (a Rocket is a design, not a result)
         from .errors import InputError
         raise InputError("", "result", f"expected a windtunnel result (what analyze, assess, fly, pivot, demo or "
