@@ -472,6 +472,8 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
     if not found:
         socket = _socket_gap(rays, rec, touching, waist)
         if socket is None:
+            if notes is not None:
+                notes.extend(_pushed_in(t, rays, rec, touching, scale, unit))
             return ()
         x, gap = socket
         return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
@@ -512,7 +514,11 @@ def _socket_gap(rays, rec: Recognition, touching: float, waist: float) -> tuple[
         station = np.searchsorted(x_body, rows[:, 1], side="right").clip(0, last)
         joint = (np.hypot(y, z) < rec.radius[station]) & (rows[:, 1] <= hi + touching) \
             & (rows[:, 1] + rows[:, 0] >= lo - touching)
-        if not joint.any() or _sunk_all_round(rays, a, b, touching):
+        sharing = _shared_along(rays, a, b)[rows[:, 2].astype(np.int64)] > touching
+        if _sectors(y, z, joint & sharing & (rows[:, 0] > touching)) >= 9:
+            continue         # one's end pushed through the other's wall, into a cavity beyond it
+        joint &= ~sharing    # a socket drawn tighter than its tube: its sleeve's rays neither touch nor stand apart
+        if not joint.any():
             continue
         sector = np.floor((np.arctan2(z[joint], y[joint]) + math.pi) / (math.pi / 6)).astype(int) % 12
         closest = np.full(12, np.inf)
@@ -525,19 +531,76 @@ def _socket_gap(rays, rec: Recognition, touching: float, waist: float) -> tuple[
     return min(found) if found else None
 
 
-def _sunk_all_round(rays, a: int, b: int, touching: float) -> bool:
-    """Whether shells ``a`` and ``b`` both enclose more than ``touching`` along the axis in 9 of the 12 sectors round
-    it: one's end pushed too far into the other, not pulled off it (whatever air its end then opens inside the
-    other). dom_rocket_seated's fin can pushed 3 mm further onto the fuselage, the tube's end through the can's thin
-    ledge into the can's cavity, read "10 mm of air … hidden in its socket", exploded, where the two shared 2 mm of
-    solid all round; pulled off, or seated, they share none."""
+def _pushed_in(t: np.ndarray, rays, rec: Recognition, touching: float, scale: float, unit: str) -> list[str]:
+    """For the warnings: two shells that share solid more than ``touching`` deep along the axis all round it (9 of
+    12 sectors) and touch on no other rays all round: one pushed into the next, its mate off in CAD (a nose 3 mm into
+    its tube: the rocket 3 mm shorter than seated, 3.480 cal for dom_rocket_seated's 3.498; its fin can 6 mm onto
+    the fuselage 3.424). Read as drawn (the overlap a few tenths of a % of the volume, weighed twice under
+    union.UNION_MIN), but said. A socket drawn tighter than its tube shares solid along its sleeve and touches at its
+    floor: seated, not said."""
+    from . import shells
+
+    x_body, last = rec.stations.x, len(rec.stations.x) - 1
+    extent = {int(k): (float(rays.x[rays.shell == k].min()), float(rays.x[rays.shell == k].max()))
+              for k in np.unique(rays.shell)}
+    tip = float(t[:, :, 0].min())
+
+    def part(k: int) -> str:     # by where it lies (its crossed triangles' extent), the one at the tip the nose
+        x = t[rays.tri[rays.shell == k], :, 0]
+        x0, x1 = (float(x.min()) - tip) / scale, (float(x.max()) - tip) / scale
+        return f"the nose (to x = {x1:.4g} {unit})" if x0 * scale <= touching else \
+            f"the part at x = {x0:.4g}–{x1:.4g} {unit}"
+
+    said = []
+    for (a, b), rows in shells.facing(rays).items():
+        lo, hi = max(extent[a][0], extent[b][0]), min(extent[a][1], extent[b][1])
+        if hi - lo <= touching:
+            continue
+        deep = _shared_along(rays, a, b)
+        sharing = np.flatnonzero(deep > touching)
+        y, z = rays.across(sharing).T
+        copy = deep.sum() > DOUBLED * min(_along(rays, a), _along(rays, b))     # doubled_shells' to say
+        if copy or _sectors(y, z, np.ones(len(sharing), bool)) < 9:
+            continue
+        ry, rz = rays.across(rows[:, 2].astype(np.int64)).T
+        station = np.searchsorted(x_body, rows[:, 1], side="right").clip(0, last)
+        seated = (np.hypot(ry, rz) < rec.radius[station]) & (rows[:, 0] <= touching) \
+            & (deep[rows[:, 2].astype(np.int64)] <= touching) & (rows[:, 1] >= lo - touching) \
+            & (rows[:, 1] <= hi + touching)
+        if _sectors(ry, rz, seated) >= 9:
+            continue
+        fore, aft = sorted((a, b), key=lambda k: extent[k])
+        said.append(f"parts pushed into each other: {part(fore)} and {part(aft)} share solid all round, about "
+                    f"{float(np.median(deep[sharing])) / scale:.2g} {unit} deep along the axis, where seated parts "
+                    f"touch (within {touching / scale:.2g} {unit}): a mate off in CAD? the rocket's length and its "
+                    "parts' places are read as drawn, not as seated; seat the parts in CAD")
+    return said
+
+
+def _along(rays, k: int) -> float:
+    """The length of the rays shell ``k`` encloses, summed (its volume over the rays' cell)."""
+    own, length = rays.runs(np.where(rays.shell == k, rays.step, 0))
+    return float(length[own >= 1].sum())
+
+
+def _shared_along(rays, a: int, b: int) -> np.ndarray:
+    """Per ray, how far along it shells ``a`` and ``b`` both enclose. Where that is more than a fit's clearance on
+    the rays of the air between them, in 9 of 12 sectors, one's end is pushed through the other's wall, not pulled
+    off it: dom_rocket_seated's fin can pushed 3 mm further onto the fuselage, the tube's end through the can's 2 mm
+    ledge into its cavity, read "10 mm of air … hidden in its socket", exploded. Asked of every ray, as it was, a
+    socket drawn tighter than its tube (sharing solid all round along its sleeve) read as pushed, and on those rays
+    as touching: a fin can 3 mm off the tube's end read whole, 1.55 cal for 1.536 seated (drawn loose: exploded)."""
     own_a, length = rays.runs(np.where(rays.shell == a, rays.step, 0))
     own_b, _ = rays.runs(np.where(rays.shell == b, rays.step, 0))
     both = (own_a >= 1) & (own_b >= 1)
     deep = np.zeros(int(rays.ray.max(initial=0)) + 1)
     np.add.at(deep, rays.ray[both], length[both])
-    y, z = rays.across(np.flatnonzero(deep > touching)).T
-    return len(np.unique(np.floor((np.arctan2(z, y) + math.pi) / (math.pi / 6)).astype(int) % 12)) >= 9
+    return deep
+
+
+def _sectors(y: np.ndarray, z: np.ndarray, which: np.ndarray) -> int:
+    """In how many of the 12 sectors round the axis the rays at ``y``, ``z`` marked ``which`` lie."""
+    return len(np.unique(np.floor((np.arctan2(z[which], y[which]) + math.pi) / (math.pi / 6)).astype(int) % 12))
 
 
 def _faces_apart(rows: np.ndarray, y: np.ndarray, z: np.ndarray, inner: np.ndarray, joint: np.ndarray,
