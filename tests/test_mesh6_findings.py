@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import windtunnel
-from test_mesh5_findings import _published
+from test_mesh5_findings import DOM, _published, _same_as_published
 from test_mesh_cad_findings import REAL, dom_moved, write_stl
 from windtunnel import meshing
 
@@ -92,3 +92,50 @@ def test_a_real_part_pushed_into_the_next_is_said(tmp_path, which, along, parts)
     (said,) = [w for w in rocket.warnings if w.startswith("parts pushed into each other")]
     assert f"{parts} share solid all round" in said and "seat the parts in CAD" in said, said
     assert not any(w.startswith("parts pushed into each other") for w in _published()[0].warnings)
+
+
+def _disc(centre, radius: float, axis: int, n: int = 24) -> np.ndarray:
+    """An open flat disc of ``n`` triangles (a fan) about ``centre`` across file axis ``axis``; its area
+    n r² sin(2π/n) / 2."""
+    theta = 2.0 * math.pi * np.arange(n) / n
+    ring = np.zeros((n, 3))
+    u, v = [i for i in range(3) if i != axis]
+    ring[:, u], ring[:, v] = radius * np.cos(theta), radius * np.sin(theta)
+    ring += centre
+    return np.stack([np.broadcast_to(np.asarray(centre, float), (n, 3)), ring, np.roll(ring, -1, axis=0)], axis=1)
+
+
+def _with_sheet(tmp_path, name: str, sheet: np.ndarray):
+    import trimesh
+
+    path = tmp_path / f"sheet_{name}"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([trimesh.load(REAL / name).triangles, sheet])
+                                       .astype(np.float32)))
+    return path
+
+
+@needs_real
+def test_an_open_sheet_inside_a_real_solid_nose_is_set_aside_and_said(tmp_path):
+    """A disc 10 mm in radius left open inside dom_rocket_seated's solid nose (y 420, 76.2 mm behind its tip at
+    y 496.15) refused the rocket: "the mesh is open (… 24 edges had no partner) … close it in CAD". It is no
+    surface of the rocket: set aside, said with its area and place, the rest read as published."""
+    rocket = _same_as_published(_with_sheet(tmp_path, DOM.name, _disc([0.0, 420.0, 0.0], 10.0, axis=1)))
+    (said,) = [w for w in rocket.warnings if w.startswith("an open sheet lies inside the solid")]
+    area = 12 * 10.0 ** 2 * math.sin(2.0 * math.pi / 24)
+    assert f"({area:.3g} mm² at 76.2 mm from the nose tip)" in said, said
+
+
+@needs_real
+def test_an_open_sheet_inside_a_real_motor_is_set_aside_and_one_through_the_hull_is_not(tmp_path):
+    """Two discs inside rt_demo's solid motor (OpenSCAD's, z -4 to 43): set aside, said, the rocket read as
+    published. A disc through dom's nose surface (30 mm in radius on its 24.8) is partly outside: the mesh is
+    open, as it was."""
+    published = windtunnel.load(REAL / "rt_demo.stl", material="PLA")
+    sheets = np.concatenate([_disc([0.0, 0.0, 10.0], 4.0, axis=2), _disc([0.0, 0.0, 30.0], 3.0, axis=2)])
+    rocket = windtunnel.load(_with_sheet(tmp_path, "rt_demo.stl", sheets), material="PLA")
+    assert rocket.mesh.item.mass == pytest.approx(published.mesh.item.mass, rel=1e-9)
+    assert rocket.mesh.item.x == pytest.approx(published.mesh.item.x, abs=1e-9)
+    assert windtunnel.analyze(rocket).verdict == windtunnel.analyze(published).verdict
+    assert any(w.startswith("2 open sheets lie inside the solid (") for w in rocket.warnings), rocket.warnings
+    with pytest.raises(windtunnel.InputError, match="the mesh is open"):
+        windtunnel.load(_with_sheet(tmp_path, DOM.name, _disc([0.0, 420.0, 0.0], 30.0, axis=1)), material="PLA")

@@ -117,6 +117,7 @@ class _Read:
     file_unit: str | None = None   # the unit of the file's own numbers as it declares it (3MF's micron: "um")
     open_because: str = ""         # what is still open after the repair, when it could not close the surface
     stray: mesh_stray.Aside | None = None   # small open pieces apart from the rest, set aside (not in tris32)
+    sheets: mesh_stray.Aside | None = None  # open sheets inside the rest's solid, set aside (not in tris32)
 
     @property
     def centre(self) -> np.ndarray:
@@ -296,6 +297,9 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
         raise InputError(file, "", "the mesh is flat (all its points lie in one plane): it encloses no volume")
 
     closure = mesh_solid.closure(tris32)
+    sheets = mesh_stray.inside_solid(tris32) if not closure.closed else None
+    if sheets is not None:  # the rest closed, and these inside its solid: said once the rocket's frame is known
+        return _Read(path, sheets.rest, fmt, declared, lo, hi, True, False, file_unit, sheets=sheets)
     stray = mesh_stray.set_aside(tris32) if not closure.closed else None
     if stray is not None:   # the rest closed without small open pieces apart from it: it is weighed, they named
         notes: list[str] = []
@@ -611,6 +615,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if len(loose):   # the rocket's own outline, length and stations, from its nose tip; the loose parts still weighed
         del warnings[recognition_notes[0]:]
         frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight, unit)
+    if read.sheets is not None:
+        warnings.append(mesh_stray.said_inside(read.sheets, frame, centre, t, scale, unit))
     if read.stray is not None:   # named whatever the options (the rest weighed or not), as a separate part is
         kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + (
             mesh_stray.named(read.stray, frame, centre, t, scale, unit),))

@@ -1,7 +1,8 @@
 """Small open pieces apart from the rest of a mesh (a face left over in an export, a few triangles off beside the
 rocket): set aside before the repair, so that the rest is weighed as the solid it is, whatever the options, and
 named with where they lie. Left in, one made the whole mesh open ("close it in CAD": the user looks for a hole in
-the rocket), or was filled into a flat pancake of no volume and named an exploded part."""
+the rocket), or was filled into a flat pancake of no volume and named an exploded part. Open sheets wholly inside
+the rest's solid (a boolean's leftover faces) are set aside too, and said as no part of the hull."""
 from __future__ import annotations
 
 import math
@@ -12,6 +13,9 @@ import numpy as np
 AREA = 1e-3     # of the mesh's surface at most: a leftover face, no part's hull (a fin drawn as one surface is 5–15 %)
 APART = 1e-4    # of the mesh's size from every corner of the rest at least: a hundred times the weld's millionth
                 # (``solid.repair``); nearer, it may be a patch of the hull to weld
+INSIDE = 0.75   # the winding number of the closed rest about a point inside its solid (1; 0 outside, ½ on it)
+SAMPLED = 64    # of an open shell's triangles at most, spread through it, asked whether inside the solid
+SHEETS = 16     # open shells at most: more is a broken export (a soup of pieces), no boolean's leftover faces
 
 
 @dataclass(frozen=True)
@@ -45,6 +49,69 @@ def set_aside(tris32: np.ndarray) -> Aside | None:
         return None
     out = np.isin(label, apart)
     return Aside(tris32[~out], tris32[out], np.searchsorted(apart, label[out]))
+
+
+def inside_solid(tris32: np.ndarray) -> Aside | None:
+    """The open shells (``shells.labels``; an edge of theirs has no partner) lying wholly inside the solid the
+    closed rest encloses (their triangles' centres at a winding number of at least INSIDE, up to SAMPLED of them
+    asked): a sheet a boolean left inside a part (a face of a cut or of a solid merged into another). No surface
+    of the rocket and enclosing no volume, it opened the whole mesh ("close it in CAD"); None if there are none,
+    or the rest is not closed without them."""
+    from . import shells, solid
+
+    unmatched = solid.unmatched_triangles(tris32)
+    if not unmatched.any():
+        return None
+    label = shells.labels(tris32)
+    candidate = np.unique(label[unmatched])
+    if len(candidate) > SHEETS:
+        return None
+    rest = ~np.isin(label, candidate)
+    if not rest.any() or not solid.closure(tris32[rest]).closed:
+        return None
+    centres = tris32.astype(np.float64).mean(axis=1)
+    for k in candidate:      # one outside the solid: the mesh is open, or it is a stray piece
+        own = np.flatnonzero(label == k)
+        asked = own[np.linspace(0, len(own) - 1, min(len(own), SAMPLED)).astype(np.int64)]
+        if not (_winding(tris32[rest], centres[asked]) >= INSIDE).all():
+            return None
+    out = ~rest
+    return Aside(tris32[rest], tris32[out], np.searchsorted(candidate, label[out]))
+
+
+def _winding(tris32: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """The winding number of the closed triangles about each point: their solid angles summed over 4π (Van
+    Oosterom & Strackee 1983, tan(Ω/2) = a·(b×c) / (|a||b||c| + (a·b)|c| + (b·c)|a| + (c·a)|b|)), 1 inside an
+    outward shell, 0 outside."""
+    total = np.zeros(len(points))
+    chunk = 1_000_000 // len(points) + 1          # (points × triangles) a chunk: memory bounded
+    for j in range(0, len(tris32), chunk):
+        d = tris32[None, j:j + chunk].astype(np.float64) - points[:, None, None, :]     # (P, N, 3, 3)
+        a, b, c = d[:, :, 0], d[:, :, 1], d[:, :, 2]
+        la, lb, lc = (np.linalg.norm(v, axis=2) for v in (a, b, c))
+        num = np.einsum("pnk,pnk->pn", a, np.cross(b, c))
+        den = la * lb * lc + np.einsum("pnk,pnk->pn", a, b) * lc + np.einsum("pnk,pnk->pn", b, c) * la \
+            + np.einsum("pnk,pnk->pn", c, a) * lb
+        total += np.arctan2(num, den).sum(axis=1) / (2.0 * math.pi)
+    return total
+
+
+def said_inside(aside: Aside, frame, centre: np.ndarray, t: np.ndarray, scale: float, unit: str) -> str:
+    """For the warnings: the sheets ``inside_solid`` set aside, their area and where they lie (along the rocket
+    from its nose tip, in ``frame``; ``t`` the rocket's triangles)."""
+    p = frame.apply(aside.pieces, centre).astype(np.float64)
+    tip = float(t[:, :, 0].min())
+    length = (float(t[:, :, 0].max()) - tip) / scale
+    area = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1) / 2.0
+    count = int(aside.label.max()) + 1
+    said = []
+    for k in range(min(count, 3)):
+        x = p[aside.label == k, :, 0]
+        size = float(area[aside.label == k].sum()) / scale ** 2
+        said.append(f"{size:.3g} {unit}² {_along((x.min() - tip) / scale, (x.max() - tip) / scale, length, unit)}")
+    who = "an open sheet lies" if count == 1 else f"{count} open sheets lie"
+    return (f"{who} inside the solid ({'; '.join(said)}): a face a boolean left inside a part? No surface of the "
+            f"rocket and enclosing no volume, {'it is' if count == 1 else 'they are'} set aside; the rest is closed")
 
 
 def named(aside: Aside, frame, centre: np.ndarray, t: np.ndarray, scale: float, unit: str) -> str:
