@@ -139,3 +139,26 @@ def test_an_open_sheet_inside_a_real_motor_is_set_aside_and_one_through_the_hull
     assert any(w.startswith("2 open sheets lie inside the solid (") for w in rocket.warnings), rocket.warnings
     with pytest.raises(windtunnel.InputError, match="the mesh is open"):
         windtunnel.load(_with_sheet(tmp_path, DOM.name, _disc([0.0, 420.0, 0.0], 30.0, axis=1)), material="PLA")
+
+
+@needs_real
+def test_a_real_rockets_inner_tube_written_inside_out_is_turned_outward_not_taken_as_a_cavity(tmp_path):
+    """A motor tube (OD 20.5, ID 19, y 86-200 mm) standing free in dom_rocket_seated's fuselage bore, written
+    inside out (one part exported mirrored): kept as a cavity in the air, its 6.6 g taken off the rocket (374.0 g
+    for 387.1 g as PLA, 3.545 cal for 3.454), nothing said. Shells were tested inside out only where they make the
+    outer envelope. It is turned outward and said; it reads as the same tube wound outward (the independent
+    reading)."""
+    import trimesh
+
+    tube = meshing.revolve([86.0, 86.0, 200.0, 200.0], [9.5, 10.25, 10.25, 9.5], 64, closed=True)[:, :, [1, 0, 2]]
+    dom = np.asarray(trimesh.load(DOM).triangles)
+    paths = [tmp_path / f"{name}.stl" for name in ("inward", "outward")]
+    for path, wound in zip(paths, (tube, tube[:, ::-1])):     # the swap of two axes mirrors it: inside out
+        path.write_bytes(meshing.stl_bytes(np.concatenate([dom, wound]).astype(np.float32)))
+    inward, outward = (windtunnel.load(p, material="PLA") for p in paths)
+    assert not any("inside out" in w for w in outward.warnings), outward.warnings
+    assert any("1 of 5 shells were inside out" in w for w in inward.warnings), inward.warnings
+    assert inward.mesh.item.mass == pytest.approx(outward.mesh.item.mass, rel=1e-9)
+    assert inward.mesh.item.mass > _published()[0].mesh.item.mass
+    assert windtunnel.analyze(inward).launch_margin.calibers == pytest.approx(
+        windtunnel.analyze(outward).launch_margin.calibers, abs=1e-9)

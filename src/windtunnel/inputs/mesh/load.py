@@ -485,7 +485,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     cut = np.flatnonzero(np.floor((t_hi - grid[0]) / dx) >= np.ceil((t_lo - grid[0]) / dx))
     t = frame.apply(tris32[cut], centre)
     st = mesh_sections.stations(t, grid)
-    env, outer = mesh_sections.radial_envelope(st, COARSE_BINS, hits=True, surfaces=not read.watertight)
+    env = mesh_sections.radial_envelope(st, COARSE_BINS, surfaces=not read.watertight)
     # (the median ray: the coarse rays resolve no fine body's corners, and a ridge over part of the round could pass
     # for them; this reading only finds the axis, the nose end and the units)
     radius = mesh_recognise.body_radius(env, polygon=False)
@@ -499,8 +499,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if radius.max() <= 0:
         raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
     if read.closed and not checked:
-        fixed = mesh_solid.turn_shells_outward(tris32, t[outer], cut[outer],
-                                               lambda: frame.apply(tris32, centre), warnings, flipped)
+        fixed = mesh_solid.turn_shells_outward(tris32, label, lambda: frame.apply(tris32, centre), warnings,
+                                               flipped)
         if fixed is not None:
             turned = warnings.pop()
             del warnings[mark:]          # the second pass states its own assumptions

@@ -68,11 +68,10 @@ def _cut(p: np.ndarray, q: np.ndarray, xs: np.ndarray) -> np.ndarray:
     return p[:, 1:] + t * (q[:, 1:] - p[:, 1:])
 
 
-def radial_envelope(st: Stations, bins: int, hits: bool = False, surfaces: bool = False):
+def radial_envelope(st: Stations, bins: int, surfaces: bool = False):
     """ρ(x_k, θ_j): the farthest crossing of the section boundary along the ray at θ_j = (j + ½)·2π/bins.
 
     Each segment is tested only against the rays inside its own angular span. 0 where a ray meets nothing.
-    With ``hits``, also the triangles that make the outer envelope (for checking their normals point out).
     With ``surfaces`` (a file that was not closed, which may draw a fin as one surface with no thickness),
     a segment that runs outward between two rays (such a fin cut edge-on) counts at the ray nearest it, as
     far out as it reaches; a closed file's envelope stays the exact crossings, whatever its triangulation.
@@ -89,9 +88,6 @@ def radial_envelope(st: Stations, bins: int, hits: bool = False, surfaces: bool 
     out = np.zeros(len(st.x) * bins)
     cell = st.station[rep] * bins + (j % bins)
     np.maximum.at(out, cell, rho)
-    if hits:
-        outer = st.triangle[rep[(rho == out[cell]) & (rho > 0)]]
-        return out.reshape(len(st.x), bins), np.unique(outer)
     return out.reshape(len(st.x), bins)
 
 

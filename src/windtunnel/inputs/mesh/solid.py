@@ -347,29 +347,21 @@ def _closed(mesh) -> bool:
 CAVITY = 0.5    # of an inward shell's region inside the others' solid: a cavity (a hollow print's inner wall)
 
 
-def turn_shells_outward(tris32: np.ndarray, tri: np.ndarray, outer: np.ndarray, in_frame,
-                        warnings: list[str], flipped: bool = False) -> np.ndarray | None:
+def turn_shells_outward(tris32: np.ndarray, label: np.ndarray, in_frame, warnings: list[str],
+                        flipped: bool = False) -> np.ndarray | None:
     """Shells whose normals point inwards (a separately exported nose written inside out, say) are turned
-    outward, unless they lie inside another shell's solid: a cavity, kept. None: all fine. ``in_frame``
-    gives all the triangles in a frame with x along the rocket's axis (the rays run along it); ``flipped``:
-    the whole mesh was turned first (its volume negative), so the shells now right were inside out in the file.
+    outward, unless they lie inside another shell's solid: a cavity, kept. None: all fine. ``label``: the shells
+    (``shells.labels``); ``in_frame`` gives all the triangles in a frame with x along the rocket's axis (the rays
+    run along it); ``flipped``: the whole mesh was turned first (its volume negative), so the shells now right were
+    inside out in the file.
 
-    Only when the cheap test fails (envelope triangles facing inwards) are the shells found (``shells``).
+    Only when a shell's volume is negative are the rays cast. That was asked only of the envelope's triangles (a
+    few facing the axis): a part inside the body written inside out, a motor tube standing in its bore, was kept
+    as a cavity in the air, its mass taken off (dom_rocket_seated with a 6.6 g tube inside: 374.0 g for 387.1 g
+    as PLA, 3.545 cal for 3.454, nothing said).
     """
-    tri = tri.astype(np.float64)     # the envelope's triangles in the rocket frame; ``outer``: their indices
-    normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    centre = tri.mean(axis=1)
-    radial = normal[:, 1] * centre[:, 1] + normal[:, 2] * centre[:, 2]
-    size = np.linalg.norm(normal[:, 1:], axis=1) * np.hypot(centre[:, 1], centre[:, 2])
-    informative = size > 0.3 * np.linalg.norm(normal, axis=1) * np.hypot(centre[:, 1], centre[:, 2])
-    inward = informative & (radial < 0)
-    # Along a ray from the axis the last crossing leaves the solid, so an outward surface faces the ray there:
-    # even a few clear exceptions (a small fin's tip face) mean a shell inside out.
-    if np.count_nonzero(inward) < 3:
-        return None
     from . import shells
 
-    label = shells.labels(tris32)
     count = int(label.max()) + 1
     corners = np.asarray(tris32, dtype=np.float64) - tris32[0, 0]
     six_v = np.einsum("ij,ij->i", corners[:, 0], np.cross(corners[:, 1], corners[:, 2]))
