@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-AREA = 1e-3     # of the mesh's surface at most: a leftover face, no part's hull (a fin drawn as one surface is 5–15 %)
+AREA = 1e-3     # of the mesh's surface at most: a leftover face, no part's hull (a fin drawn as one surface is 5–15%)
 APART = 1e-4    # of the mesh's size from every corner of the rest at least: a hundred times the weld's millionth
                 # (``solid.repair``); nearer, it may be a patch of the hull to weld
 INSIDE = 0.75   # the winding number of the closed rest about a point inside its solid (1; 0 outside, ½ on it)
