@@ -70,6 +70,9 @@ def inside_solid(tris32: np.ndarray) -> Aside | None:
     if not rest.any() or not solid.closure(tris32[rest]).closed:
         return None
     centres = tris32.astype(np.float64).mean(axis=1)
+    first = [int(np.argmax(label == k)) for k in candidate]
+    if not (_winding(tris32[rest], centres[first]) >= INSIDE).all():
+        return None          # one outside the solid (fins drawn as single surfaces): asked of one triangle each first
     for k in candidate:      # one outside the solid: the mesh is open, or it is a stray piece
         own = np.flatnonzero(label == k)
         asked = own[np.linspace(0, len(own) - 1, min(len(own), SAMPLED)).astype(np.int64)]
