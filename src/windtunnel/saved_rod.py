@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .saved_wind import THIS
+
 # A saved rod this much shorter than the rail flown is another launch (ork_launch_notes' 5 %: a 40 in rod is 1 m)
 SHORTER = 0.05
 
@@ -19,16 +21,16 @@ def saved_rod(design, config, flies: bool, rail_given: bool, rail: float) -> flo
     an .ork that flies whole with no rail given, where it is shorter than the ``rail`` flown; None otherwise."""
     if not flies or rail_given or design is None or Path(design).suffix.lower() != ".ork":
         return None
-    from .inputs.ork.load import stored_launch
-    rod = min((value for _, value in stored_launch(design, config)["rods"]), default=None)
+    from .saved_wind import launch_of   # (with none of its own, the rod the file's others agree on)
+    rod = min((value for _, value in launch_of(design, config)["rods"]), default=None)
     return rod if rod is not None and rod < (1 - SHORTER) * rail else None
 
 
-def with_saved_rod(result, short, rod: float, rail: float, wind_options: str = ""):
+def with_saved_rod(result, short, rod: float, rail: float, wind_options: str = "", saved_by: str = THIS):
     """``result`` (from the ``rail`` flown) with the ``saved_rod`` failure, and so no-go, where ``short``, the
     same analysis from the saved ``rod`` (in the saved wind too where there is one: ``wind_options``, as typed), is
     no-go and ``result`` is not; ``result`` itself otherwise. Placed after the envelope's check, with the saved
-    wind's."""
+    wind's. ``saved_by``: whose rod it is (saved_wind.whose)."""
     from .analysis import changed
     from .checks import Check
     from .ready_line import headline
@@ -38,7 +40,7 @@ def with_saved_rod(result, short, rod: float, rail: float, wind_options: str = "
     others = [c.name for c in failed[1:]]
     also = f"; {' and '.join(others)} {'fails' if len(others) == 1 else 'fail'} too" if others else ""
     there = f"{failed[0].name} fails there: {failed[0].message.rstrip('.')}{also}" if failed else headline(short)
-    message = (f"Judged from the {rod:.3g} m rod of OpenRocket's saved simulation of this configuration"
+    message = (f"Judged from the {rod:.3g} m rod of {saved_by}"
                f"{' (in its wind)' if wind_options else ''}, no --rail given: {there}. From a {rail:.3g} m rail "
                f"{result.ready.upper()}: --rail \"{rail:.4g} m\" judges it from that rail alone.")
     check = Check("saved_rod", "fail", "no-go", f"go from a {rod:.3g} m rod", None, None, "", message)

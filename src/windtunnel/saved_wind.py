@@ -4,21 +4,101 @@ the tool has, and calm air the least likely day: the pods example read "ready: G
 warning "NO-GO in the wind of OpenRocket's saved simulation (2.24 m/s)" and its envelope's "fly only in winds below
 1.5 m/s", and an RSO may read the banner alone. A ``saved_wind`` failure, which the ready line gives, says so with
 the margin there; ``--wind 0`` judges calm air alone, ``--wind`` the day's wind (the day stated, it is the one
-judged)."""
+judged).
+
+A configuration with no saved simulation of its own is judged in the wind, and from the rod, that all the file's
+other saved simulations agree on, and said so (``others_note``): a copy of the pods example with its default's
+simulation removed read a bare GO of calm air from 1 m where its four others flew in 2.24 m/s from 1.22 m. Where
+they disagree, no one of them is this configuration's day: calm air (the rail flown), said so."""
 from __future__ import annotations
 
 from pathlib import Path
 
+# Whose saved launch is judged (the messages' subject; "this configuration" as commands.common.THIS_CONFIGURATION,
+# which fly --all-configs names for each)
+THIS = "OpenRocket's saved simulation of this configuration"
+OTHERS = "OpenRocket's saved simulations of the file's other configurations, this configuration having none"
+
+
+def _ork(design) -> bool:
+    return design is not None and Path(design).suffix.lower() == ".ork"
+
+
+def launch_of(design, config) -> dict:
+    """``stored_launch``'s wind and rods of ``config``, or, with no saved simulation of its own, the ones all the
+    file's others agree on (none where they differ); ``whose``: THIS or OTHERS, and ``others`` as stored_launch's."""
+    from .inputs.ork.load import stored_launch
+    launch = stored_launch(design, config)
+    others = launch["others"]
+    if others is None:
+        return {"wind": launch["wind"], "rods": launch["rods"], "whose": THIS, "others": None}
+    return {"wind": others["wind"], "rods": [] if others["rod"] is None else [("", others["rod"])],
+            "whose": OTHERS, "others": others}
+
+
+def whose(design, config) -> str:
+    """Whose saved launch ``saved_wind`` and ``saved_rod`` judge ``config``'s in: THIS or OTHERS."""
+    return launch_of(design, config)["whose"] if _ork(design) else THIS
+
 
 def saved_wind(design, config, flies: bool, wind_text) -> tuple[float, float] | None:
     """(m/s, turbulence intensity) of the wind OpenRocket's saved simulations of ``config`` flew in, the strongest
-    where they differ (ork.load.stored_launch), for an .ork that flies whole and no --wind given; None otherwise or
-    in calm air."""
-    if not flies or wind_text is not None or design is None or Path(design).suffix.lower() != ".ork":
+    where they differ (ork.load.stored_launch), or with none of its own the one the file's others agree on
+    (``launch_of``), for an .ork that flies whole and no --wind given; None otherwise or in calm air."""
+    if not flies or wind_text is not None or not _ork(design):
         return None
-    from .inputs.ork.load import stored_launch
-    wind = stored_launch(design, config)["wind"]
+    wind = launch_of(design, config)["wind"]
     return wind if wind is not None and wind[0] >= 0.05 else None   # (under 0.05 m/s said as 0.0: calm)
+
+
+def others_note(design, config, rail: float | None) -> str | None:
+    """For a configuration with no saved simulation of its own, the sentence saying what the file's others flew
+    in and what, with no --wind (--rail) given, it is judged in therefore; None where it has its own or the file
+    none. ``rail``: the rail flown, None where --rail gave it (judged from alone)."""
+    others = launch_of(design, config)["others"] if _ork(design) else None
+    if others is None or not (others["winds"] or others["rods"]):
+        return None
+    from .saved_rod import SHORTER
+    winds, rods = others["winds"], others["rods"]
+    flew = [f"in {' and '.join('calm air' if w[0] < 0.05 else f'{w[0]:.3g} m/s' for w in winds)}" if winds else "",
+            f"from {'a ' if len(rods) == 1 else ''}{' and '.join(f'{r:.3g} m' for r in rods)} "
+            f"rod{'s' if len(rods) > 1 else ''}" if rods else ""]
+    flew = " ".join(filter(None, flew))
+    said = [f"No saved OpenRocket simulation of this configuration; the file's others flew {flew}"]
+    if others["wind"] is not None and others["wind"][0] >= 0.05:   # (where they disagree: split_warning)
+        said.append("judged in that wind too, no --wind given")
+    if len(rods) == 1 and rail is not None and rods[0] < (1 - SHORTER) * rail:
+        said.append(f"judged from that rod too, no --rail given (here the rail is {rail:.3g} m)")
+    elif len(rods) == 1 and rail is not None and rods[0] > (1 + SHORTER) * rail:
+        said.append(f"here the rail is {rail:.3g} m (--rail \"{rods[0]:.4g} m\" for theirs)")
+    return "; ".join(said)
+
+
+def with_split_warning(result, design, config, wind_given: bool, rail_given: bool, rail: float):
+    """``result`` with a ``saved_wind`` (``saved_rod``) warning where ``config`` has no saved simulation of its own
+    and the file's others disagree on the wind (the rod), none given: no one of theirs is this configuration's
+    day, so it is judged in calm air (from ``rail``), and said so beside the verdict. Placed after the envelope's
+    check."""
+    from .analysis import changed
+    from .checks import Check
+    others = launch_of(design, config)["others"] if _ork(design) else None
+    if others is None:
+        return result
+    split = [(what, " and ".join(values)) for what, values, given in (
+        ("wind", [f"{w[0]:.3g} m/s" for w in others["winds"]], wind_given),
+        ("rod", [f"{r:.3g} m" for r in others["rods"]], rail_given)) if len(values) > 1 and not given]
+    if not split:
+        return result
+    judged = " ".join(filter(None, ["in calm air" if split[0][0] == "wind" else "",
+                                    f"from the {rail:.3g} m rail" if split[-1][0] == "rod" else ""]))
+    options = " and ".join(f"--{'rail' if what == 'rod' else what}" for what, _ in split)
+    message = (f"No saved OpenRocket simulation of this configuration, and the file's others disagree on the "
+               f"{' and the '.join(f'{what} ({values})' for what, values in split)}: judged {judged}, "
+               f"not in theirs; {options} {'give' if len(split) > 1 else 'gives'} the day's.")
+    check = Check(f"saved_{split[0][0]}", "warn", "disagree", "one saved day", None, None, "", message)
+    checks = list(result.checks)
+    at = next((i + 1 for i, c in enumerate(checks) if c.name == "envelope"), len(checks))
+    return changed(result, checks=tuple(checks[:at] + [check] + checks[at:]))
 
 
 def day_of(speed: float, turbulence: float, day: dict) -> tuple[str, dict]:
@@ -44,10 +124,10 @@ def options_text(speed: float, turbulence: float) -> str:
     return f'--wind "{wind}"' + (f' --turbulence "{day["turbulence_text"]}"' if turbulence > 0 else "")
 
 
-def with_saved_wind(result, windy, speed: float, turbulence: float):
+def with_saved_wind(result, windy, speed: float, turbulence: float, saved_by: str = THIS):
     """``result`` (its calm air's) with the ``saved_wind`` failure, and so no-go, where ``windy``, the same analysis
     in the saved wind, is no-go and ``result`` is not; ``result`` itself otherwise. Placed after the envelope's
-    check."""
+    check. ``saved_by``: whose wind it is (``whose``)."""
     from .analysis import changed
     from .checks import Check
     from .ready_line import headline
@@ -65,7 +145,7 @@ def with_saved_wind(result, windy, speed: float, turbulence: float):
         there = f"margin {flown.value} there ({flown.limit} required{also})"
     else:
         there = f"{lead.name} fails there: {lead.message.rstrip('.')}{also}"
-    message = (f"Judged in the wind of OpenRocket's saved simulation of this configuration ({air}), no --wind "
+    message = (f"Judged in the wind of {saved_by} ({air}), no --wind "
                f"given: {there}. In calm air {result.ready.upper()}: --wind 0 judges calm air alone, --wind the "
                "day's wind.")
     if lead is flown:

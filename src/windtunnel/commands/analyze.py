@@ -151,7 +151,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from ..inputs.mesh.construction import measured
     from .fly import day_launch, design_rail
     from ..saved_rod import saved_rod, with_saved_rod
-    from ..saved_wind import day_of, options_text, saved_wind, with_saved_wind
+    from ..saved_wind import day_of, options_text, saved_wind, whose, with_saved_wind, with_split_warning
 
     given_rocket = rocket
     given = dict(mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin, alpha=alpha, design=design,
@@ -212,16 +212,20 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     # from its saved rod where that is shorter than the rail flown (saved_rod.py); not again in those runs themselves
     saved = saved_wind(design, config, flies and day.wind.calm, flight_wind_text) if own_launch else None
     rod = saved_rod(design, config, flies, given["rail_text"] is not None, rail) if own_launch else None
+    if own_launch and flies:   # (none of its own, the file's others disagreeing: calm air, from the rail, said)
+        assessed = with_split_warning(assessed, design, config, not (day.wind.calm and flight_wind_text is None),
+                                      given["rail_text"] is not None, rail)
     if saved is not None and assessed.ready != "no-go":
         wind_text, windy_day = day_of(*saved, day_given)
         windy = run(given_rocket, **given, flight_wind_text=wind_text, day=windy_day, own_launch=False)
-        assessed = with_saved_wind(assessed, windy, *saved)
+        assessed = with_saved_wind(assessed, windy, *saved, whose(design, config))
     if rod is None or assessed.ready == "no-go":
         return assessed
     wind_text, rod_day = day_of(*saved, day_given) if saved is not None else (flight_wind_text, day_given)
     short = run(given_rocket, **{**given, "rail_text": f"{rod:.4g} m"}, flight_wind_text=wind_text, day=rod_day,
                 own_launch=False)
-    return with_saved_rod(assessed, short, rod, rail, "" if saved is None else options_text(*saved))
+    return with_saved_rod(assessed, short, rod, rail, "" if saved is None else options_text(*saved),
+                          whose(design, config))
 
 
 def _option_name(name: str) -> str:

@@ -295,7 +295,8 @@ def ork_launch_notes(design, config, rail: float | None, site_altitude: float | 
         return []
     from ..flight.atmosphere import standard
     from ..inputs.ork.load import stored_launch
-    out = []
+    from ..saved_wind import others_note
+    out = [note] if (note := others_note(design, config, rail)) else []   # (none of its own: the file's others', said)
     stored = stored_launch(design, config)
     pressure = stored["site_pressure"]
     at = stored["site_altitude"] or 0.0   # OpenRocket's ExtendedISAModel: the pressure given at the launch altitude

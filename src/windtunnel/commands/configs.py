@@ -73,7 +73,7 @@ def judged_rows(path, configs, inputs, **options) -> list[dict]:
                      "launch_cg": a.launch.cg, "launch_mass": a.launch.mass, "verdict": a.verdict,
                      "ready": a.ready, "failed_checks": check_names(a, "fail"),
                      # no-go in the wind OpenRocket's saved run flew in, not in calm air (saved_wind.py)
-                     "no_go_in_saved_wind": any(c.name == "saved_wind" for c in a.checks)})
+                     "no_go_in_saved_wind": any(c.name == "saved_wind" and c.status == "fail" for c in a.checks)})
     return rows
 
 

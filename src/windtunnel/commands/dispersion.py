@@ -157,15 +157,14 @@ def _ork_launch_said(design, config, rail_text, wind_text, angle_text, launch) -
     or in calm air where they flew in wind and no --wind is given (saved_wind.py): said, as fly and analyze say it.
     Unsaid, the pods' "P(no-go) 0.0 %" was of calm air on a 1 m rail, where analyze leads with NO-GO in its saved
     2.24 m/s (0.90 cal there) and fly notes its 1.22 m rod."""
-    from ..saved_wind import options_text, saved_wind
-    from .common import THIS_CONFIGURATION
+    from ..saved_wind import options_text, saved_wind, whose
     from .fly import _launch_said
     said = _launch_said(design, rail_text, None, config, launch, angle_text)   # (no --site-altitude here)
     saved = saved_wind(design, config, True, wind_text)   # (a rocket that cannot fly whole is refused above)
     if saved is not None:
         speed, turbulence = saved
         air = f"{speed:.3g} m/s" + (f", turbulence {100 * turbulence:.0f} %" if turbulence > 0 else "")
-        said.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} flew in wind ({air}); these flights are "
+        said.append(f"{whose(design, config)} flew in wind ({air}); these flights are "
                     f"in calm air: {options_text(speed, turbulence)} flies them in it (a ± on --wind spreads it)")
     return said
 

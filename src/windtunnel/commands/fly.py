@@ -552,8 +552,8 @@ def _launch_said(path, rail_text, site_text, config, launch, angle=None, tempera
     """Those sentences (common.ork_launch_notes) of configuration ``config`` (None: the one flown), and, ``still``
     (no --wind given), the wind its saved simulation flew in where this flight is in still air: the pods' C6 flew
     "still air" with no word of its 2.24 m/s, where analyze judges it NO-GO there (saved_wind.py)."""
-    from .common import THIS_CONFIGURATION, ork_launch_notes
-    from ..saved_wind import options_text, saved_wind
+    from .common import ork_launch_notes
+    from ..saved_wind import options_text, saved_wind, whose
     said = ork_launch_notes(path, config, launch.rail_length if rail_text is None else None,
                             launch.atmosphere.site_altitude if site_text is None else None,
                             None if angle is not None else math.degrees(launch.angle),
@@ -562,7 +562,7 @@ def _launch_said(path, rail_text, site_text, config, launch, angle=None, tempera
     saved = saved_wind(path, config, still and launch.wind.calm, None)
     if saved is not None:
         air = f"{saved[0]:.3g} m/s" + (f", turbulence {100 * saved[1]:.0f} %" if saved[1] > 0 else "")
-        said.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} flew in wind ({air}); here still air "
+        said.append(f"{whose(path, config)} flew in wind ({air}); here still air "
                     f"({options_text(*saved)} for OpenRocket's; analyze judges it in that wind)")
     return said
 

@@ -141,9 +141,11 @@ def with_saved_wind(path, rocket, result, conditions: Conditions, config: str | 
     "NO-GO in the wind of OpenRocket's saved simulation" (0.64 cal there). ``config``: the motor configuration whose
     saved runs are read, as --config names it (None: the file's default)."""
     from ..flight.rail import Launch
-    from ..saved_wind import as_read, saved_wind, with_saved_wind as warned
+    from ..saved_wind import as_read, saved_wind, whose, with_saved_wind as warned, with_split_warning
     calm = conditions.day is None or conditions.day.wind.calm
     flies = rocket.motor is not None and rocket.flies_whole and calm
+    if rocket.motor is not None and rocket.flies_whole:   # (none of its own, the file's others disagreeing: said)
+        result = with_split_warning(result, path, config, not calm, conditions.rail_given, conditions.rail_length)
     saved = saved_wind(path, config, flies, None)
     if saved is None or result.ready == "no-go":
         return result
@@ -152,7 +154,7 @@ def with_saved_wind(path, rocket, result, conditions: Conditions, config: str | 
     speed, turbulence = as_read(*saved)
     day = Launch.from_conditions({"wind": speed, "turbulence": turbulence})
     windy = assess_file(path, rocket, replace(conditions, day=day))
-    return warned(result, windy, *saved)
+    return warned(result, windy, *saved, whose(path, config))
 
 
 def with_saved_rod(path, rocket, result, conditions: Conditions):
@@ -161,7 +163,7 @@ def with_saved_rod(path, rocket, result, conditions: Conditions):
     wind too, where the day gives none), unless a rail was given (``rail_given``; saved_rod.py)."""
     from ..flight.rail import Launch
     from ..saved_rod import saved_rod, with_saved_rod as warned
-    from ..saved_wind import as_read, options_text, saved_wind
+    from ..saved_wind import as_read, options_text, saved_wind, whose
     flies = rocket.motor is not None and rocket.flies_whole
     rod = saved_rod(path, None, flies, conditions.rail_given, conditions.rail_length)
     if rod is None or result.ready == "no-go":
@@ -169,7 +171,8 @@ def with_saved_rod(path, rocket, result, conditions: Conditions):
     wind = saved_wind(path, None, flies and (conditions.day is None or conditions.day.wind.calm), None)
     day = conditions.day if wind is None else Launch.from_conditions(dict(zip(("wind", "turbulence"), as_read(*wind))))
     short = assess_file(path, rocket, replace(conditions, rail_length=rod, day=day))
-    return warned(result, short, rod, conditions.rail_length, "" if wind is None else options_text(*wind))
+    return warned(result, short, rod, conditions.rail_length, "" if wind is None else options_text(*wind),
+                  whose(path, None))
 
 
 def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):

@@ -104,7 +104,8 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     the file's order, so that saved ones that differ (a "long rod" copy of a run) can be named each. ``wind``:
     (m/s, turbulence intensity) of the wind they all flew in (<windaverage>, <windturbulence>; OpenRocket's
     average wind is the same at every height; a multi-level one's at 10 m, stored_wind.py), the strongest where
-    they differ, None where none is saved."""
+    they differ, None where none is saved. ``others``: None where the configuration has saved simulations of its
+    own (or the file none at all); else what the file's other saved simulations flew in, ``_others``."""
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
@@ -129,7 +130,18 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
             "rods": rods, "site_altitudes": sites,
             # (simulation's name, the tags of its rod and site written but not as numbers: a stored NaN)
             "not_numbers": [(n, bad) for n, bad in (((sim.findtext("name") or "").strip(), not_numbers(
-                sim.find("conditions"), ("launchrodlength", "launchaltitude"))) for sim in chosen) if bad]}
+                sim.find("conditions"), ("launchrodlength", "launchaltitude"))) for sim in chosen) if bad],
+            "others": None if chosen or sims is None or not len(sims) else _others(list(sims))}
+
+
+def _others(sims) -> dict:
+    """What the saved simulations of a file's other configurations flew in, for one with none of its own: ``winds``
+    (m/s, turbulence) and ``rods`` (m), each distinct one saved, in order; ``wind`` and ``rod`` the one they all
+    agree on, None where they differ or none is saved (no one of them is this configuration's day then)."""
+    winds = sorted({wind for wind in map(_flown_wind, sims) if wind is not None})
+    rods = sorted({value for _, value in _saved(sims, "launchrodlength", "rail_length")})
+    return {"winds": winds, "rods": rods, "wind": winds[0] if len(winds) == 1 else None,
+            "rod": rods[0] if len(rods) == 1 else None}
 
 
 def _lean(sim) -> tuple[str, float | None]:
