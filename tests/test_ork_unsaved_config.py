@@ -93,3 +93,17 @@ def test_an_unsaved_configuration_is_judged_from_the_rod_its_file_s_others_agree
     assert "NO-GO" in _ready(out)
     assert "Judged from the 0.3 m rod of OpenRocket's saved simulations of the file's other configurations" in out
     assert "the file's others flew in calm air from a 0.3 m rod; judged from that rod too" in out
+
+
+def test_others_that_disagree_on_the_rod_leave_the_rail_flown_with_a_warning(tmp_path, run_cli):
+    """One of the simple rocket's four others launched from 0.3 m, the rest from OpenRocket's 1 m: judged from the
+    1 m rail (GO, as the reference file is from its own 1 m) with the saved_rod warning; --rail given, none."""
+    path = _unsaved(SIMPLE, tmp_path / "rods.ork", launchrodlength_first="0.3")
+    assert stored_launch(path)["others"]["rod"] is None
+    _, own, _ = run_cli("analyze", SIMPLE, "--wind", "0")
+    _, out, _ = run_cli("analyze", path, "--wind", "0")
+    assert "ready: GO" in _ready(own) and "ready: GO" in _ready(out)
+    said = ("No saved OpenRocket simulation of this configuration, and the file's others disagree on the rod "
+            "(0.3 m and 1 m): judged from the 1 m rail, not in theirs; --rail gives the day's.")
+    assert "saved_rod" in out and said in out
+    assert said not in run_cli("analyze", path, "--wind", "0", "--rail", "1 m")[1]
