@@ -66,7 +66,7 @@ def others_note(design, config, rail: float | None) -> str | None:
     flew = " ".join(filter(None, flew))
     said = [f"No saved OpenRocket simulation of this configuration; the file's others flew {flew}"]
     if others["wind"] is not None and others["wind"][0] >= 0.05:   # (where they disagree: with_split_warning)
-        said.append("judged in that wind too, no --wind given")
+        said.append("judged in that wind too where no --wind is given")
     if len(rods) == 1 and rail is not None and rods[0] < (1 - SHORTER) * rail:
         said.append(f"judged from that rod too, no --rail given (here the rail is {rail:.3g} m)")
     elif len(rods) == 1 and rail is not None and rods[0] > (1 + SHORTER) * rail:
