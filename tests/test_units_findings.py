@@ -107,6 +107,21 @@ def test_a_delay_option_written_bare_in_milliseconds_is_named_as_the_design_fiel
         assert code == 2 and "is not in the range" in err and "did you mean" not in err, err
 
 
+def test_the_api_s_delay_written_in_milliseconds_is_named_as_the_option_s_is():
+    """`windtunnel.fly(rocket, delay=5000)` said only "5000.0 is not in the range 0.0<=x<=60.0." where `--delay 5000`
+    asks about milliseconds; it now names the seconds to give, by the same rule (70, 0.07 s as ms, and -1 keep the
+    range's words); the seconds it names fly as that delay."""
+    import windtunnel
+    rocket = windtunnel.load(ALPHA)
+    with pytest.raises(windtunnel.InputError) as said:
+        windtunnel.fly(rocket, delay=5000)
+    assert "delay: 5000 s is outside 0–60 s; did you mean milliseconds? delay=5 is 5000 ms" in str(said.value)
+    for value in (70, -1):
+        with pytest.raises(windtunnel.InputError, match="is not in the range 0.0<=x<=60.0") as said:
+            windtunnel.fly(rocket, delay=value)
+        assert "milliseconds" not in str(said.value)
+
+
 def test_an_infill_takes_the_percent_sign_as_turbulence_does(run_cli):
     """`--infill "20%"` was refused "'20%' is not a valid float" while `--turbulence "10%"` takes the sign; both now
     read it by one rule (units.percent): "20%" is the print a bare 20 is (a bare number from 1 up a percentage, as

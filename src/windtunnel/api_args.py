@@ -139,7 +139,8 @@ def fly_options(rocket, method, options: dict) -> tuple[str, dict]:
     checked = dict(options)
     for name in ("eject", "delay", "dt"):
         if options.get(name) is not None:
-            checked[name] = option(OPTION_RULES.get(name, name), options[name], name)
+            checked[name] = option(OPTION_RULES.get(name, name), _delay_not_ms(options[name]) if name == "delay"
+                                   else options[name], name)
     if "dt" in options and method != "memo":   # as --dt without --method memo: a step no flight takes
         raise InputError("", "dt", f"is the time step of method='memo's fixed-step recipe; the {method} method "
                                    "chooses its own steps: give method='memo', or leave dt out")
@@ -158,6 +159,19 @@ def fly_options(rocket, method, options: dict) -> tuple[str, dict]:
     if options.get("launch_cg") is not None:   # as analyze's cg
         checked["launch_cg"] = balance(options["launch_cg"], rocket, "launch_cg")
     return method, checked
+
+
+def _delay_not_ms(value):
+    """``value``, unless it is a delay written in milliseconds (5000 for 5 s): refused as ``fly --delay 5000`` is
+    (limits.bare_ms_meant), with the seconds to give, where the range alone ("not in the range 0.0<=x<=60.0") hid
+    the slip."""
+    from . import limits
+    if isinstance(value, Real) and not isinstance(value, bool) and math.isfinite(value):
+        low, high = limits.RANGES["delay"].bounds
+        if limits.bare_ms_meant(float(value), low, high):
+            raise InputError("", "delay", f"{value:g} s is outside {low:g}–{high:g} s; did you mean milliseconds? "
+                                          f"delay={value / 1000:g} is {value:g} ms (the API's times are seconds)")
+    return value
 
 
 def motor_specs(motors) -> tuple[str, ...]:
