@@ -12,6 +12,8 @@ simulation removed read a bare GO of calm air from 1 m where its four others fle
 they disagree, no one of them is this configuration's day: calm air (the rail flown), said so."""
 from __future__ import annotations
 
+import os
+from functools import lru_cache
 from pathlib import Path
 
 # Whose saved launch is judged (the messages' subject; "this configuration" as commands.common.THIS_CONFIGURATION,
@@ -26,7 +28,15 @@ def _ork(design) -> bool:
 
 def launch_of(design, config) -> dict:
     """``stored_launch``'s wind and rods of ``config``, or, with no saved simulation of its own, the ones all the
-    file's others agree on (none where they differ); ``whose``: THIS or OTHERS, and ``others`` as stored_launch's."""
+    file's others agree on (none where they differ); ``whose``: THIS or OTHERS, and ``others`` as stored_launch's.
+    (Read once per file as it is on disk: an analyze asks it some eight times, each a parse of the file, 15 ms for
+    the pods example.)"""
+    found = os.stat(design)
+    return _launch_of(os.fspath(design), found.st_mtime_ns, found.st_size, config)
+
+
+@lru_cache(maxsize=16)
+def _launch_of(design: str, _mtime_ns: int, _size: int, config) -> dict:
     from .inputs.ork.load import stored_launch
     launch = stored_launch(design, config)
     others = launch["others"]
