@@ -51,13 +51,13 @@ def test_an_unsaved_configuration_is_judged_in_the_wind_its_file_s_others_agree_
     _, own, _ = run_cli("analyze", PODS)
     _, out, _ = run_cli("analyze", path)
     assert "NO-GO" in _ready(own) and "NO-GO" in _ready(out)
-    assert "other configurations, this configuration having none (2.24 m/s" in _ready(out)
+    assert "saved simulations of the file's other configurations (2.24 m/s" in _ready(out)
     assert ("No saved OpenRocket simulation of this configuration; the file's others flew in 2.24 m/s from a 1.22 m "
             "rod; judged in that wind too") in out
     _, calm, _ = run_cli("analyze", path, "--wind", "0")
     assert "ready: GO" in _ready(calm)
     _, flown, _ = run_cli("fly", path)
-    assert "other configurations, this configuration having none flew in wind (2.24 m/s" in flown
+    assert "saved simulations of the file's other configurations flew in wind (2.24 m/s" in flown
 
 
 def test_others_that_disagree_on_the_wind_leave_calm_air_with_a_warning(tmp_path, run_cli):

@@ -19,7 +19,7 @@ from pathlib import Path
 # Whose saved launch is judged (the messages' subject; "this configuration" as commands.common.THIS_CONFIGURATION,
 # which fly --all-configs names for each)
 THIS = "OpenRocket's saved simulation of this configuration"
-OTHERS = "OpenRocket's saved simulations of the file's other configurations, this configuration having none"
+OTHERS = "OpenRocket's saved simulations of the file's other configurations"   # (this one's none: others_note)
 
 
 def _ork(design) -> bool:
