@@ -1,24 +1,13 @@
 """OpenRocket files as users make them: a motor modelled as a mass component (inputs/ork/motor_like.py)."""
 import re
-import zipfile
 from pathlib import Path
 
 import pytest
 
+from test_ork_findings import _ork   # (a copy of the simple rocket, its rocket.ork edited)
 from windtunnel.inputs.ork.motor_like import named_like_a_motor
 
 SIMPLE = Path(__file__).parent / "data" / "ork" / "a-simple-model-rocket.ork"
-
-
-def _ork(tmp_path, name: str, edit) -> str:
-    """A copy of the simple rocket's rocket.ork passed through ``edit`` (plain XML, as OpenRocket reads)."""
-    with zipfile.ZipFile(SIMPLE) as z:
-        text = z.read("rocket.ork").decode("utf-8")
-    changed = edit(text)
-    assert changed != text
-    path = tmp_path / name
-    path.write_text(changed, "utf-8")
-    return str(path)
 
 
 def _motor_as_mass(text: str) -> str:
