@@ -73,7 +73,8 @@ def test_missing_units_of_a_rocket_plausible_in_metres_is_fine(run_cli, write_de
 def test_a_rocket_outside_5_cm_to_20_m_with_units_is_refused(run_cli, write_design):
     """An 82 m rocket (feet written for mm) only warned, and was analysed, flown and given a verdict: now the
     command refuses it in one line naming the reading that fits, windtunnel.load refuses it in the same words,
-    and the check of a Rocket given as one (read by the bare reader here) fails (no-go)."""
+    the Python API refuses a Rocket so read (by the bare reader here) in the same words, and the library's check of
+    it fails (no-go)."""
     assert "size" not in checks_of(run_cli, write_design(BASE))              # 0.27 m
     feet = write_design(BASE.replace('length = "mm"', 'length = "ft"', 1))
     line = error_line(run_cli, "analyze", feet)
@@ -84,9 +85,12 @@ def test_a_rocket_outside_5_cm_to_20_m_with_units_is_refused(run_cli, write_desi
     from windtunnel.inputs import load
     rocket = load(feet)
     assert rocket.length == pytest.approx(270 * 0.3048)                     # 82 m
-    a = windtunnel.analyze(rocket)
+    with pytest.raises(windtunnel.InputError) as given:   # the Python API refuses such a Rocket as load does
+        windtunnel.analyze(rocket)
+    assert str(given.value) == str(refused.value)
+    from windtunnel.analysis import analyze
     from windtunnel.checks import assess
-    assessed = assess(a)
+    assessed = assess(analyze(rocket))
     size = next(c for c in assessed.checks if c.name == "size")
     assert size.status == "fail" and assessed.ready == "no-go"
 
@@ -146,7 +150,11 @@ def test_a_rocket_denser_than_steel_is_a_mass_in_another_unit(run_cli, write_des
     from windtunnel.checks import assess
     from windtunnel.inputs import load   # the bare reader: the check of such a Rocket given to assess
     rocket = load(path)
-    size = next(c for c in assess(windtunnel.analyze(rocket)).checks if c.name == "size")
+    with pytest.raises(windtunnel.InputError) as given:   # the Python API refuses such a Rocket as load does
+        windtunnel.analyze(rocket)
+    assert str(given.value) == str(refused.value)
+    from windtunnel.analysis import analyze
+    size = next(c for c in assess(analyze(rocket)).checks if c.name == "size")
     assert size.status == "fail" and "more than its outline full of steel" in size.message
     from windtunnel.plausibility.size import _enclosed
     r, length = 0.012, 0.070   # the tangent ogive: ρ = (R² + L²)/2R, V = π[Lρ² − L³/3 − (ρ − R)ρ² asin(L/ρ)]

@@ -31,7 +31,7 @@ def summary_pdf(design: Path, paper: str, out: Path) -> list[str]:
 
     # a mesh as one solid material (its build declared): the full page of a rocket with a verdict
     options = {"material": "PLA"} if design.suffix == ".stl" else {}
-    a = run(windtunnel.load(design, **options))
+    a = run(windtunnel.load(design, **options), design=design)   # (an .ork's saved wind judged too, as report's)
     with mpl.rc_context(report.STYLE):
         pages = report.Pages(paper, a.rocket.name)
         summary_page(pages, a, report.Context(sources=(design,)), report.report_time())
