@@ -570,11 +570,29 @@ def _pushed_in(t: np.ndarray, rays, rec: Recognition, touching: float, scale: fl
         if _sectors(ry, rz, seated) >= 9:
             continue
         fore, aft = sorted((a, b), key=lambda k: extent[k])
+        push = float(np.median(_pushed_along(rays, fore, aft))) / scale
         said.append(f"parts pushed into each other: {part(fore)} and {part(aft)} share solid all round, about "
-                    f"{float(np.median(deep[sharing])) / scale:.2g} {unit} deep along the axis, where seated parts "
-                    f"touch (within {touching / scale:.2g} {unit}): a mate off in CAD? the rocket's length and its "
-                    "parts' places are read as drawn, not as seated; seat the parts in CAD")
+                    f"{push:.2g} {unit} deep along the axis (the one pushed that far into the other), where seated "
+                    f"parts touch (within {touching / scale:.2g} {unit}): a mate off in CAD? the rocket's length and "
+                    "its parts' places are read as drawn, not as seated; seat the parts in CAD")
     return said
+
+
+def _pushed_along(rays, fore: int, aft: int) -> np.ndarray:
+    """Per ray where shells ``fore`` and ``aft`` (by where they lie along the axis) first both enclose it: how far
+    the fore one's solid there runs past where the aft one's begins, the push that would part them on that ray. The
+    solid they share is no push where one's end goes through the other's wall into a cavity beyond: dom_rocket_seated's
+    fin can 3 or 6 mm further onto the fuselage, the tube's end through the can's 2 mm ledge, shared 2 mm either way."""
+    own_f, _ = rays.runs(np.where(rays.shell == fore, rays.step, 0))
+    own_a, _ = rays.runs(np.where(rays.shell == aft, rays.step, 0))
+    both = np.flatnonzero((own_f >= 1) & (own_a >= 1))
+    _, first = np.unique(rays.ray[both], return_index=True)
+    first = both[first]
+    ends = np.flatnonzero((rays.shell == fore) & (own_f == 0))                     # the fore solid's ends …
+    starts = np.flatnonzero((rays.shell == aft) & (rays.step > 0) & (own_a == 1))  # … and the aft solid's starts
+    end = ends[np.searchsorted(ends, first, side="right").clip(max=len(ends) - 1)]
+    start = starts[(np.searchsorted(starts, first, side="right") - 1).clip(min=0)]
+    return rays.x[end] - rays.x[start]
 
 
 def _along(rays, k: int) -> float:
