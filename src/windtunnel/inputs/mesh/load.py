@@ -117,7 +117,7 @@ class _Read:
     file_unit: str | None = None   # the unit of the file's own numbers as it declares it (3MF's micron: "um")
     open_because: str = ""         # what is still open after the repair, when it could not close the surface
     stray: mesh_stray.Aside | None = None   # small open pieces apart from the rest, set aside (not in tris32)
-    sheets: mesh_stray.Aside | None = None  # open sheets inside the rest's solid, set aside (not in tris32)
+    sheets: mesh_stray.Aside | None = None  # open sheets inside the rest (solid or air), set aside (not in tris32)
 
     @property
     def centre(self) -> np.ndarray:
@@ -172,7 +172,12 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     warnings: list[str] = []
     read = _read(path, units, warnings)
     try:
-        rocket = _build(read, options, read.tris32, warnings, checked=False)
+        try:
+            rocket = _build(read, options, read.tris32, warnings, checked=False)
+        except mesh_stray.OutsideOutline:    # a sheet in the open air beside the rocket: read as any open piece
+            del warnings[:]
+            read = _read(path, units, warnings, in_air=False)
+            rocket = _build(read, options, read.tris32, warnings, checked=False)
     except InputError as exc:
         # The --with file measured against a mesh read in the wrong unit (a motor longer than a 13 mm
         # rocket, a mass behind the aft end of a 0.27 mm one): the unit, declared, inferred or given with
@@ -267,8 +272,9 @@ def _twice_converted(size: mesh_scale.Size) -> str:
             "by 1/25.4 in CAD)")
 
 
-def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
-    """The triangles of the file, refused when empty, not finite or flat; repaired when not closed."""
+def _read(path: Path, unit_option: str | None, warnings: list[str], in_air: bool = True) -> _Read:
+    """The triangles of the file, refused when empty, not finite or flat; repaired when not closed (``in_air``:
+    open sheets in air taken as inside the rocket's outline until its axis says otherwise)."""
     file = str(path)
     tris32, fmt, read_notes = mesh_read.read(path)
     declared = file_unit = mesh_read.declared_unit(path) if unit_option is None else None
@@ -297,8 +303,8 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
         raise InputError(file, "", "the mesh is flat (all its points lie in one plane): it encloses no volume")
 
     closure = mesh_solid.closure(tris32)
-    sheets = mesh_stray.inside_solid(tris32) if not closure.closed else None
-    if sheets is not None:  # the rest closed, and these inside its solid: said once the rocket's frame is known
+    sheets = mesh_stray.inside_solid(tris32, in_air) if not closure.closed else None
+    if sheets is not None:  # the rest closed, these inside it: checked and said once the rocket's frame is known
         return _Read(path, sheets.rest, fmt, declared, lo, hi, True, False, file_unit, sheets=sheets)
     stray = mesh_stray.set_aside(tris32) if not closure.closed else None
     if stray is not None:   # the rest closed without small open pieces apart from it: it is weighed, they named
@@ -506,6 +512,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             del warnings[mark:]          # the second pass states its own assumptions
             warnings.append(turned)
             return _build(read, o, fixed, warnings, checked=True, aside=aside)
+    if radius.max() <= 0:
+        raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
     prot = mesh_protrusions.find_protrusions(st, env, radius)
     piece = mesh_protrusions.segment_pieces(st, radius, prot, COARSE_BINS)
     mesh_protrusions.inner_reach(st, piece, prot, radius)     # (a part standing off: the air under it not its own)
@@ -526,6 +534,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         against = (f"--nose {o.nose} puts the nose at {end}: leave --nose out ({taken} is taken), or give "
                    f"--nose {'-' if o.nose == '+' else '+'}")
     frame = mesh_frame.on_centre_line(frame, st, env, radius, o.axis, warnings)
+    if mesh_stray.outside_outline(read.sheets, frame, centre, st.x, radius):   # (the coarse outline: at once)
+        raise mesh_stray.OutsideOutline
 
     # --- units: declared by the file, given, or from what the body, the fins (and --mass) measure ------------
     # The body is measured from the nose to the fins' aft end: a motor or plume sticking out of the tail
@@ -566,6 +576,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         except ValueError as exc:
             raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
     frame, t, axis_vector, rec = recognised(unit)
+    if mesh_stray.outside_outline(read.sheets, frame, centre, rec.stations.x, rec.radius):
+        raise mesh_stray.OutsideOutline
     if aside is None and tilt <= AXIS_ACROSS \
             and len(rods := mesh_alongside.past_the_tip(label, t, float(rec.radius.max()))):
         out = np.isin(label, rods)   # a launch rod through the lug: the mesh read again without it
@@ -616,7 +628,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         del warnings[recognition_notes[0]:]
         frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight, unit)
     if read.sheets is not None:
-        warnings.append(mesh_stray.said_inside(read.sheets, frame, centre, t, scale, unit))
+        warnings.extend(mesh_stray.said_inside(read.sheets, frame, centre, t, scale, unit))
     if read.stray is not None:   # named whatever the options (the rest weighed or not), as a separate part is
         kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + (
             mesh_stray.named(read.stray, frame, centre, t, scale, unit),))

@@ -2,7 +2,8 @@
 rocket): set aside before the repair, so that the rest is weighed as the solid it is, whatever the options, and
 named with where they lie. Left in, one made the whole mesh open ("close it in CAD": the user looks for a hole in
 the rocket), or was filled into a flat pancake of no volume and named an exploded part. Open sheets wholly inside
-the rest's solid (a boolean's leftover faces) are set aside too, and said as no part of the hull."""
+the rest's solid (a boolean's leftover faces), or in the air inside its outline (a leftover surface in a tube's bore),
+are set aside too, and said as no part of the hull."""
 from __future__ import annotations
 
 import math
@@ -14,6 +15,8 @@ AREA = 1e-3     # of the mesh's surface at most: a leftover face, no part's hull
 APART = 1e-4    # of the mesh's size from every corner of the rest at least: a hundred times the weld's millionth
                 # (``solid.repair``); nearer, it may be a patch of the hull to weld
 INSIDE = 0.75   # the winding number of the closed rest about a point inside its solid (1; 0 outside, ½ on it)
+IN_AIR = 0.25   # … and at most, about a point in air (outside it, or in a cavity of a hollow part)
+WITHIN = 0.98   # of the body's radius at its station at most, a sheet's every corner in air: inside the outline
 SAMPLED = 64    # of an open shell's triangles at most, spread through it, asked whether inside the solid
 SHEETS = 16     # open shells at most: more is a broken export (a soup of pieces), no boolean's leftover faces
 
@@ -23,6 +26,12 @@ class Aside:
     rest: np.ndarray       # (n, 3, 3) the triangles without the pieces
     pieces: np.ndarray     # (k, 3, 3) the pieces' triangles
     label: np.ndarray      # (k,) which piece each is (0 …)
+    in_air: np.ndarray | None = None   # (pieces,) whether each lies in air, not in solid (``inside_solid``)
+
+
+class OutsideOutline(Exception):
+    """An open sheet ``inside_solid`` took as in the air inside the rocket lies outside its outline: the mesh is
+    read again without that taken (``load``)."""
 
 
 def set_aside(tris32: np.ndarray) -> Aside | None:
@@ -51,12 +60,14 @@ def set_aside(tris32: np.ndarray) -> Aside | None:
     return Aside(tris32[~out], tris32[out], np.searchsorted(apart, label[out]))
 
 
-def inside_solid(tris32: np.ndarray) -> Aside | None:
+def inside_solid(tris32: np.ndarray, in_air: bool = True) -> Aside | None:
     """The open shells (``shells.labels``; an edge of theirs has no partner) lying wholly inside the solid the
     closed rest encloses (their triangles' centres at a winding number of at least INSIDE, up to SAMPLED of them
-    asked): a sheet a boolean left inside a part (a face of a cut or of a solid merged into another). No surface
-    of the rocket and enclosing no volume, it opened the whole mesh ("close it in CAD"); None if there are none,
-    or the rest is not closed without them."""
+    asked): a sheet a boolean left inside a part (a face of a cut or of a solid merged into another); with
+    ``in_air``, or wholly in air (at most IN_AIR), to be found inside the rocket's outline once its axis is
+    (``outside_outline``: a leftover surface in a tube's bore). No surface of the rocket and enclosing no volume,
+    either opened the whole mesh ("close it in CAD"); None if there are none, one lies partly in solid and partly
+    in air, or the rest is not closed without them."""
     from . import shells, solid
 
     unmatched = solid.unmatched_triangles(tris32)
@@ -70,16 +81,29 @@ def inside_solid(tris32: np.ndarray) -> Aside | None:
     if not rest.any() or not solid.closure(tris32[rest]).closed:
         return None
     centres = tris32.astype(np.float64).mean(axis=1)
-    first = [int(np.argmax(label == k)) for k in candidate]
-    if not (_winding(tris32[rest], centres[first]) >= INSIDE).all():
-        return None          # one outside the solid (fins drawn as single surfaces): asked of one triangle each first
-    for k in candidate:      # one outside the solid: the mesh is open, or it is a stray piece
+    first = _winding(tris32[rest], centres[[int(np.argmax(label == k)) for k in candidate]])
+    air = first <= IN_AIR
+    if not ((first >= INSIDE) | (air & in_air)).all():
+        return None          # one on the hull, or in air not asked: asked of one triangle each first
+    for k, airy in zip(candidate, air):      # one partly in solid, partly in air: the mesh is open as it was
         own = np.flatnonzero(label == k)
-        asked = own[np.linspace(0, len(own) - 1, min(len(own), SAMPLED)).astype(np.int64)]
-        if not (_winding(tris32[rest], centres[asked]) >= INSIDE).all():
+        asked = _winding(tris32[rest], centres[own[np.linspace(0, len(own) - 1, min(len(own), SAMPLED))
+                                                   .astype(np.int64)]])
+        if not ((asked <= IN_AIR).all() if airy else (asked >= INSIDE).all()):
             return None
     out = ~rest
-    return Aside(tris32[rest], tris32[out], np.searchsorted(candidate, label[out]))
+    return Aside(tris32[rest], tris32[out], np.searchsorted(candidate, label[out]), air)
+
+
+def outside_outline(aside: Aside | None, frame, centre: np.ndarray, x: np.ndarray, radius: np.ndarray) -> bool:
+    """Whether a sheet ``inside_solid`` found in air has a corner (in ``frame``) beyond WITHIN of the body's radius
+    ``radius`` at its station (the stations ``x``, the frame's), or ahead of or behind the body: in the open air
+    beside it (a fin drawn as one surface), no leftover inside it."""
+    if aside is None or aside.in_air is None or not aside.in_air.any():
+        return False
+    p = frame.apply(aside.pieces[aside.in_air[aside.label]], centre).reshape(-1, 3).astype(np.float64)
+    reach = np.interp(p[:, 0], x, radius, left=0.0, right=0.0)
+    return bool((np.hypot(p[:, 1], p[:, 2]) > WITHIN * reach).any())
 
 
 def _winding(tris32: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -99,22 +123,32 @@ def _winding(tris32: np.ndarray, points: np.ndarray) -> np.ndarray:
     return total
 
 
-def said_inside(aside: Aside, frame, centre: np.ndarray, t: np.ndarray, scale: float, unit: str) -> str:
+def said_inside(aside: Aside, frame, centre: np.ndarray, t: np.ndarray, scale: float, unit: str) -> list[str]:
     """For the warnings: the sheets ``inside_solid`` set aside, their area and where they lie (along the rocket
-    from its nose tip, in ``frame``; ``t`` the rocket's triangles)."""
+    from its nose tip, in ``frame``; ``t`` the rocket's triangles), those in solid and those in air each said."""
     p = frame.apply(aside.pieces, centre).astype(np.float64)
     tip = float(t[:, :, 0].min())
     length = (float(t[:, :, 0].max()) - tip) / scale
     area = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1) / 2.0
-    count = int(aside.label.max()) + 1
-    said = []
-    for k in range(min(count, 3)):
-        x = p[aside.label == k, :, 0]
-        size = float(area[aside.label == k].sum()) / scale ** 2
-        said.append(f"{size:.3g} {unit}² {_along((x.min() - tip) / scale, (x.max() - tip) / scale, length, unit)}")
-    who = "an open sheet lies" if count == 1 else f"{count} open sheets lie"
-    return (f"{who} inside the solid ({'; '.join(said)}): a face a boolean left inside a part? No surface of the "
-            f"rocket and enclosing no volume, {'it is' if count == 1 else 'they are'} set aside; the rest is closed")
+    in_air = aside.in_air if aside.in_air is not None else np.zeros(int(aside.label.max()) + 1, bool)
+    out = []
+    for airy, where in ((False, "inside the solid"), (True, "in the air inside the rocket's outline")):
+        which = np.flatnonzero(in_air == airy)
+        if not len(which):
+            continue
+        said = []
+        for k in which[:3]:
+            x = p[aside.label == k, :, 0]
+            size = float(area[aside.label == k].sum()) / scale ** 2
+            said.append(f"{size:.3g} {unit}² "
+                        f"{_along((x.min() - tip) / scale, (x.max() - tip) / scale, length, unit)}")
+        one = len(which) == 1
+        who = "an open sheet lies" if one else f"{len(which)} open sheets lie"
+        what = "a face a boolean left inside a part? No surface of the rocket" if not airy else \
+            "a surface left over inside a hollow part (a tube's bore)? No surface of the rocket's outside"
+        out.append(f"{who} {where} ({'; '.join(said)}): {what} and enclosing no volume, "
+                   f"{'it is' if one else 'they are'} set aside; the rest is closed")
+    return out
 
 
 def named(aside: Aside, frame, centre: np.ndarray, t: np.ndarray, scale: float, unit: str) -> str:
