@@ -418,29 +418,6 @@ def _body_moments(tris32: np.ndarray, label: np.ndarray, solid, surface, centre:
     return (part, own) if part.size > 0 else (moments, tris32)
 
 
-def _shells_outward(tris32: np.ndarray, label: np.ndarray, warnings: list[str]) -> np.ndarray | None:
-    """The triangles with the shells of negative volume turned outward, but those within another's box (a cavity's
-    inner wall, kept), said; None if there are none to turn."""
-    corners = np.asarray(tris32, dtype=np.float64) - tris32[0, 0]
-    six_v = np.einsum("ij,ij->i", corners[:, 0], np.cross(corners[:, 1], corners[:, 2]))
-    volume = np.bincount(label, weights=six_v)
-    count = len(volume)
-    lo, hi = np.full((count, 3), np.inf), np.full((count, 3), -np.inf)
-    np.minimum.at(lo, label, corners.min(axis=1))
-    np.maximum.at(hi, label, corners.max(axis=1))
-    # (i, j): shell i's box within shell j's, j outward
-    within = (lo[None, :] <= lo[:, None]).all(axis=2) & (hi[:, None] <= hi[None, :]).all(axis=2) & (volume > 0)
-    np.fill_diagonal(within, False)
-    turn = (volume < 0) & ~within.any(axis=1)
-    if not turn.any():
-        return None
-    warnings.append(f"{int(turn.sum())} of {count} shells were inside out (their normals pointing inwards), not "
-                    "inside another's box: turned outward")
-    out = np.array(tris32)
-    out[turn[label]] = out[turn[label]][:, ::-1]
-    return out
-
-
 def _plate_ends(t: np.ndarray, st, piece: np.ndarray, index: int, plate) -> tuple[float, float]:
     """A fin plate's fore and aft ends along the axis, from the corners of its own triangles the coarse planes cut
     (``piece``: each section segment's protrusion), within the half strip its stations place them in (a plate's
@@ -495,16 +472,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     # (the median ray: the coarse rays resolve no fine body's corners, and a ridge over part of the round could pass
     # for them; this reading only finds the axis, the nose end and the units)
     radius = mesh_recognise.body_radius(env, polygon=False)
-    if radius.max() <= 0 and solid is not None and not checked:
+    if solid is not None and not checked:
         # a shell inside out in the file (its volume negative: a fin can exported apart, inverted) tilts the axis
-        # found from the volume integrals away from the rocket's (dom_rocket_seated's: "no body of revolution");
-        # with every shell outward the axis is found, and the shells are turned outward below, said
-        outward = _shells_outward(tris32, label, warnings)
-        if outward is not None:
-            return _build(read, o, outward, warnings, checked, aside)
-    if radius.max() <= 0:
-        raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
-    if read.closed and not checked:
+        # found from the volume integrals away from the rocket's (dom_rocket_seated's: "no body of revolution"):
+        # asked before that is refused, the rays along the axis found, tilted or not (inside or outside another's
+        # solid reads the same along any axis); with every shell outward the axis is found
         fixed = mesh_solid.turn_shells_outward(tris32, label, lambda: frame.apply(tris32, centre), warnings,
                                                flipped)
         if fixed is not None:
