@@ -82,7 +82,10 @@ def inside_solid(tris32: np.ndarray, in_air: bool = True) -> Aside | None:
         return None
     centres = tris32.astype(np.float64).mean(axis=1)
     first = _winding(tris32[rest], centres[[int(np.argmax(label == k)) for k in candidate]])
-    air = first <= IN_AIR
+    lo, hi = tris32[rest].reshape(-1, 3).min(axis=0), tris32[rest].reshape(-1, 3).max(axis=0)
+    # in air and within the rest's box (a fin drawn as one surface reaches out of it: not sampled, 7 s on 40k faces)
+    air = (first <= IN_AIR) & np.array([bool((tris32[label == k] >= lo).all() and (tris32[label == k] <= hi).all())
+                                        for k in candidate])
     if not ((first >= INSIDE) | (air & in_air)).all():
         return None          # one on the hull, or in air not asked: asked of one triangle each first
     for k, airy in zip(candidate, air):      # one partly in solid, partly in air: the mesh is open as it was
