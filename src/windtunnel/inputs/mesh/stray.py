@@ -26,7 +26,7 @@ class Aside:
     rest: np.ndarray       # (n, 3, 3) the triangles without the pieces
     pieces: np.ndarray     # (k, 3, 3) the pieces' triangles
     label: np.ndarray      # (k,) which piece each is (0 …)
-    in_air: np.ndarray | None = None   # (pieces,) whether each lies in air, not in solid (``inside_solid``)
+    in_air: np.ndarray | None = None   # (pieces,) whether each lies in air, not in solid (``inside_solid``'s)
 
 
 class OutsideOutline(Exception):
@@ -102,7 +102,7 @@ def outside_outline(aside: Aside | None, frame, centre: np.ndarray, x: np.ndarra
     """Whether a sheet ``inside_solid`` found in air has a corner (in ``frame``) beyond WITHIN of the body's radius
     ``radius`` at its station (the stations ``x``, the frame's), or ahead of or behind the body: in the open air
     beside it (a fin drawn as one surface), no leftover inside it."""
-    if aside is None or aside.in_air is None or not aside.in_air.any():
+    if aside is None or not aside.in_air.any():
         return False
     p = frame.apply(aside.pieces[aside.in_air[aside.label]], centre).reshape(-1, 3).astype(np.float64)
     reach = np.interp(p[:, 0], x, radius, left=0.0, right=0.0)
@@ -133,10 +133,9 @@ def said_inside(aside: Aside, frame, centre: np.ndarray, t: np.ndarray, scale: f
     tip = float(t[:, :, 0].min())
     length = (float(t[:, :, 0].max()) - tip) / scale
     area = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1) / 2.0
-    in_air = aside.in_air if aside.in_air is not None else np.zeros(int(aside.label.max()) + 1, bool)
     out = []
     for airy, where in ((False, "inside the solid"), (True, "in the air inside the rocket's outline")):
-        which = np.flatnonzero(in_air == airy)
+        which = np.flatnonzero(aside.in_air == airy)
         if not len(which):
             continue
         said = []
