@@ -73,6 +73,9 @@ class Known:
         # (stage index, what) → (what it was made of, what was made): a stage's parts named in a stack, each part
         # the same object (by identity) as before named the same, and the mass of its motor unlit there
         self.stacked: dict = {}
+        # (the file, its top-level tables and values but the stages, its common tables and name): the same objects
+        # (or equal strings) read the same, with no error
+        self.top: tuple | None = None
 
     def of(self, key: tuple, inputs: tuple, make):
         """``make()``, or the value (the very object) made before under ``key`` of the same ``inputs`` (each the same
@@ -359,9 +362,19 @@ def stack_of(data: dict, file: str, base: Path, motors: dict | None = None):
 
 def _read_all(data: dict, file: str, base: Path, motors: dict | None,
               known: Known | None = None) -> tuple[list[Stage], str, dict]:
-    """(every stage read, with ``motors`` replacing theirs; the design's name; its common tables)."""
-    stages, common = read(data, file, base, known), _common(data, file)
-    return _with_motors(stages, motors, file, len(stages), common["length_unit"]), _name(data, file), common
+    """(every stage read, with ``motors`` replacing theirs; the design's name; its common tables). ``known``: the
+    common tables and name a variant before read from the same top-level values, taken as read."""
+    stages = read(data, file, base, known)
+    top = None if known is None else (file, *(x for key, value in data.items() if key != "stage" for x in (key, value)))
+    if top is not None and known.top is not None and _same(known.top[0], top):
+        common, name = known.top[1]
+        return _with_motors(stages, motors, file, len(stages), common["length_unit"]), name, common
+    common = _common(data, file)
+    stages = _with_motors(stages, motors, file, len(stages), common["length_unit"])
+    name = _name(data, file)
+    if top is not None:
+        known.top = (top, (common, name))
+    return stages, name, common
 
 
 def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict, known: Known | None = None):
