@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .. import kept
 from .ejection import first_event, plugged_charge
 from .tumble import tumble_cds
 
@@ -62,7 +63,7 @@ def fly_spent_steps(part, launch, drag, start, landing_only: bool = False):
     stable = body.stability("start", t, body.airspeed(t, s), s[2]).corrective > 0
     flown = body if stable else NoseFirstBody.holding(body)   # (the body that flies it: built once)
     if part.recovery is None and not stable:
-        cds = tumble_cds(part)
+        cds = kept.on(part, "tumbling C_D·A", lambda: tumble_cds(part))   # (a sweep chunk's variants share the part)
         flight = yield from fly_steps(part, launch, vehicle=v, eject="apogee", method="rigid", start=start,
                                       descent_cds=cds, recovery_only=landing_only, nose_first=True, body=flown)
         return flight, SpentDescent(TUMBLES, False, flight.descent_rate, cds)

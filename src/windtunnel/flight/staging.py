@@ -26,6 +26,7 @@ from .results import Event, Flight, unique_times
 from .rigid import RigidFlight, _cut, drive
 from .spent import fly_spent_steps
 from .vehicle import Vehicle, structure_mass
+from .. import kept
 from ..errors import NotCovered
 
 
@@ -142,6 +143,7 @@ class StagedFlight:
 _SEPARATES = {"burnout": "its motor's burnout", "ejection": "its motor's ejection charge", "launch": "launch"}
 
 
+@kept.by_value(64)   # (a sweep chunk's staged variants mostly share the stack's lower motor mount)
 def _charge_delay(mount) -> tuple[float | None, str]:
     """(the lower motor's charge delay in s, or None, and then why there is none): the one chosen, else the one its
     file offers (a B6-0 .eng's "0", a booster's, was flown as plugged)."""
@@ -259,13 +261,15 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
         flown = list(segments)
         t, s = _cut(body, flown, t_sep)
         burnout = evs.get("burnout")
+        ts, keep = unique_times(np.concatenate([seg[0] for seg in flown]))   # (its samples' times, each once)
         done.append(Phase(rocket.name, rocket.motor.motor.designation, offset,
                           _event("burnout", burnout, offset), _event("separation", (t, s), offset),
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
-                          track=_track(flown, offset), delay=ejection_delay,
+                          track=_track(flown, ts, keep, offset), delay=ejection_delay,
                           lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"), upper=phases[k + 1],
-                          alpha_rail_exit=_alpha_at(flown, evs["rail_exit"][0]) if "rail_exit" in evs else None,
+                          alpha_rail_exit=_alpha_at(flown, ts, keep, evs["rail_exit"][0]) if "rail_exit" in evs
+                          else None,
                           max_acceleration=_peak_acceleration(flown),
                           **_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
         flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s), checks_only)
@@ -338,7 +342,8 @@ def unflown(phases, dropped) -> str | None:
     spent stage whose mass or parts are missing (``Rocket.flies_whole``) would fly another rocket; else None."""
     from ..refusals import no_flight
     for rocket in (*phases, *dropped):
-        refused = no_flight(rocket)
+        # (kept on it: a sweep chunk's variants that leave a stage alone share its spent stage, asked once a chunk)
+        refused = kept.on(rocket, "no flight", lambda: no_flight(rocket))
         if refused:
             return f"{rocket.name} cannot be flown on its own: its {refused[0]} is {refused[1]}"
     return None
@@ -361,22 +366,18 @@ def _peak_acceleration(segments) -> float:
     return max((float(seg[3][0].max()) for seg in segments if seg[3].shape[1]), default=math.nan)
 
 
-def _alpha_at(segments, t: float) -> float:
+def _alpha_at(segments, ts: np.ndarray, keep: np.ndarray, t: float) -> float:
     """The angle of attack (rad) at ``t`` of a phase's samples (Recorder rows: accel, Mach, α, axial), interpolated
-    as single-stage fly's rail-exit α is (rigid.dynamics)."""
-    ts = np.concatenate([seg[0] for seg in segments])
+    as single-stage fly's rail-exit α is (rigid.dynamics); ``ts``, ``keep``: ``unique_times`` of their times."""
     alpha = np.concatenate([seg[3][2] for seg in segments])
-    ts, keep = unique_times(ts)
     return float(np.interp(t, ts, alpha[keep]))
 
 
-def _track(segments, offset: float) -> Track:
-    """The samples of a phase's ascent segments (cut at its separation), on the time since launch."""
-    t = np.concatenate([seg[0] for seg in segments])
+def _track(segments, ts: np.ndarray, keep: np.ndarray, offset: float) -> Track:
+    """The samples of a phase's ascent segments (cut at its separation), on the time since launch; ``ts``, ``keep``:
+    ``unique_times`` of their times."""
     y = np.concatenate([seg[1] for seg in segments], axis=1)
-    t, keep = unique_times(t)
-    y = y[:, keep]
-    return Track(t + offset, *y)
+    return Track(ts + offset, *y[:, keep])
 
 
 def _speed(s) -> float:
