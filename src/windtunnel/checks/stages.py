@@ -286,10 +286,11 @@ def _lit_thrust_to_weight(rocket, upper: str, above=()) -> tuple[tuple | None, s
     ratio = motor.average_thrust / (mass * G0)
     status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
     shown = nearest(ratio, ((1.0, "at_most"), (THRUST_TO_WEIGHT_WARN, "at_least")), 1)
-    judged = {"fail": "its motor cannot hold it up: it slows from ignition on, and any tilt grows",
-              "warn": f"below the {THRUST_TO_WEIGHT_WARN:g}:1 of NAR / Tripoli practice (the single-stage "
-                      "thrust_to_weight check's): a weak motor for its weight, and the slower it climbs the more the "
-                      "wind turns it", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}[status]
+    # (the one said made alone: a sweep's every staged variant asks it)
+    judged = ("its motor cannot hold it up: it slows from ignition on, and any tilt grows" if status == "fail" else
+              f"below the {THRUST_TO_WEIGHT_WARN:g}:1 of NAR / Tripoli practice (the single-stage thrust_to_weight "
+              "check's): a weak motor for its weight, and the slower it climbs the more the wind turns it"
+              if status == "warn" else f"at least {THRUST_TO_WEIGHT_WARN:g}")
     carried = " and the ".join(name or "upper stage" for name in above)
     whose = f"{units.mass_words(mass)} at ignition, the {upper or 'upper stage'} with the {carried} on it" if above \
         else f"the {upper or 'upper stage'}'s {units.mass_words(mass)} at ignition"

@@ -339,11 +339,11 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
         lines.append(f"{line}, {point.speed:.0f} m/s, CP {units.to(point.cp, lu):.4g} {lu}")
     if rocket.incomplete:
         return analysis
-    at = stability.with_cp_at(analysis.mach)   # (as analysis.analyze says the static states')
-    candidates = [(analysis.launch_margin.calibers, "at launch" + at),
-                  (analysis.burnout_margin.calibers, "at burnout" + at),
-                  (fastest.margin_calibers, f"at max Mach ({fastest.mach:.2f})"),
-                  (hardest.margin_calibers, f"at max q (Mach {hardest.mach:.2f})")]
-    governing, when = min(candidates, key=lambda pair: pair[0])
-    word, reason = stability.verdict(governing, analysis.thresholds, when)
+    margins = (analysis.launch_margin.calibers, analysis.burnout_margin.calibers, fastest.margin_calibers,
+               hardest.margin_calibers)
+    i = min(range(len(margins)), key=margins.__getitem__)   # (the first smallest, as min of the pairs took it)
+    # the words of the governing one alone (the static states' as analysis.analyze says them)
+    when = (("at launch", "at burnout")[i] + stability.with_cp_at(analysis.mach) if i < 2 else
+            f"at max Mach ({fastest.mach:.2f})" if i == 2 else f"at max q (Mach {hardest.mach:.2f})")
+    word, reason = stability.verdict(margins[i], analysis.thresholds, when)
     return changed(analysis, verdict=word, reason=reason)
