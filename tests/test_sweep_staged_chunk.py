@@ -535,3 +535,21 @@ def test_a_chunks_variants_share_the_stages_they_leave_as_they_were():
         assert all(a is b for a, b in zip(getattr(one, key), getattr(two, key)))
     assert one.motor is two.motor and one.fins[1] is two.fins[1] and one.fins[0] != two.fins[0]
     assert three.fins[1] != two.fins[1] and three.body[0] is two.body[0]   # (the booster's fins changed)
+
+
+def test_a_variant_that_changes_the_designs_top_level_values_reads_them_afresh():
+    """``design_stages.Known``: the design's common tables and name (finish, fin section, units, incomplete) a
+    variant before read are taken as read only where its top-level values are the very ones read: a variant's own
+    finish, name, units or incomplete parts are its rocket's and its stack's, as read fresh."""
+    file, base = str(TWO_STAGE), TWO_STAGE.parent
+    data = tomllib.loads(TWO_STAGE.read_text())
+    variants = [data, {**data}, {**data, "finish": "polished"}, {**data, "finish": "polished", "name": "other"},
+                {**data, "units": {"length": "cm", "mass": "g"}}, {**data, "incomplete": ["its pods"]}, data]
+    known = design_stages.Known()
+    read = [design_stages.rocket_and_stack(v, file, base, known) for v in variants]
+    for variant, (rocket, stack) in zip(variants, read):
+        assert rocket == design.from_dict(variant, file, base=base)
+        assert tuple(stack) == tuple(design_stages.stack_of(variant, file, base))
+    finishes = [rocket.finish for rocket, _ in read]
+    assert finishes[2] == "polished" != finishes[1] and read[3][0].name == "other" != read[2][0].name
+    assert read[4][0].length_unit == "cm" and read[5][0].incomplete == ("its pods",) and read[6][0].incomplete == ()
