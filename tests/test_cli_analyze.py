@@ -76,3 +76,14 @@ def test_python_api():
     result = windtunnel.analyze(rocket, mach=0.3)
     assert result.verdict == "stable"
     assert result.to_dict()["name"] == "Alpha-like"
+
+
+def test_the_lateral_area_is_said_in_whole_units_not_in_e_notation(run_cli):
+    """OpenRocket's simple model rocket's lateral area read "area 1.125e+04 mm²" (a :.4g past 9999); it is now
+    written as the report writes it, to the whole mm² with thousands grouped, the same area as --json's."""
+    ork = EXAMPLES.parent / "tests" / "data" / "ork" / "a-simple-model-rocket.ork"
+    code, out, err = run_cli("analyze", str(ork))
+    area = analyze_json(run_cli, str(ork))["lateral_area"]["area"] * 1e6   # m² to mm²
+    assert code == 0, err
+    assert area > 1e4 and f"area {area:,.0f} mm²" in out, out
+    assert "e+0" not in out

@@ -11,6 +11,7 @@ from ..model import moved_by, moved_by_mass, moved_note
 from ..envelope import rail_said
 from ..stability import margin_text
 from . import spent_stage
+from .report_text import area_text
 
 
 # The flights of analyze's checks are flown in the launch site's air (the design's [launch] site_altitude and
@@ -163,7 +164,7 @@ def _tables(a: Analysis) -> list[str]:
         lines += [f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
                   f"  centre of lateral area  {_fmt(a.lateral.centroid, lu, digits=ld):>12}   "
                   + (f"at roll {math.degrees(a.lateral.roll_angle):.0f}°, " if turns_with_roll(r) else "")
-                  + f"area {units.to(a.lateral.area, lu) * units.to(1, lu):.4g} {lu}²"]
+                  + f"area {area_text(a.lateral.area, lu)}"]   # 11,250 mm², not 1.125e+04
         if "cp_high_alpha" in a.extras:
             lines.append(f"  {'CP at 90° (high α)':<24}{_fmt(a.extras['cp_high_alpha'], lu, digits=ld):>12}")
         if "cp_at_alpha" in a.extras:
