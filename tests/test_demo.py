@@ -372,3 +372,23 @@ def test_the_demo_speed_takes_a_unit_as_flys_wind_does(run_cli, tmp_path, monkey
     assert [said for _, said in flown] == ["200 mph", "", "36 km/h", ""]   # titled "200 mph (89.4 m/s)"
     code, _, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", tmp_path / "e.gif", "--speed", "250 mph")
     assert code == 2 and "--speed: " in err and "outside 0.1–100 m/s (a demo wind tunnel's airspeed)" in err
+
+
+def test_every_panels_pivot_is_said_with_the_summarys_digits(exp, monkeypatch, tmp_path):
+    """The Alpha's panel (c) read "pivot 270 mm" beside (a)'s "pivot 162.4 mm" (a :.4g that drops a trailing .0
+    and, past 1000 mm, the decimal too): each pivot is now said to 0.1 mm, as analyze and the report say lengths."""
+    from matplotlib.axes import Axes
+    said = []
+    real_title = Axes.set_title
+
+    def title(self, text, *a, **kw):
+        said.append(text)
+        return real_title(self, text, *a, **kw)
+    monkeypatch.setattr(Axes, "set_title", title)
+    monkeypatch.setattr(animate, "_write_gif", lambda path, frames, fps: None)
+    tunnels = animate.memo_tunnels(exp, math.radians(15))
+    animate.render(exp, tunnels, tmp_path / "d.gif", duration=0.1, fps=10)
+    wheres = [line for text in said for line in text.split("\n") if line.startswith("pivot ")]
+    assert len(wheres) == len(tunnels), said
+    for where, tunnel in zip(wheres, tunnels):
+        assert where.startswith(f"pivot {tunnel.pivot * 1000:.1f} mm"), (where, tunnel.pivot)

@@ -198,6 +198,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     from matplotlib.patches import Polygon as Patch
 
     from ..pivot import simulate
+    from .report_text import length_text
 
     suffix = str(path).rsplit(".", 1)[-1].lower() if "." in str(path) else ""
     if suffix not in ("gif", "mp4"):
@@ -275,7 +276,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
         (pin,) = ax.plot([0], [0], marker="o", ms=PIVOT_MS, mfc="none", mec=PIVOT_COLOUR, mew=PIVOT_MEW,
                          zorder=8, path_effects=outlined)
         note = "; ".join(n for n in (_balance_note(exp, tunnel, displacement, motion.outcome[i]), tunnel.note) if n)
-        where = f"pivot {tunnel.pivot * k:.4g} {unit}"
+        where = f"pivot {length_text(tunnel.pivot, unit)}"   # the summary's digits: 270.0 mm beside 162.4 mm
         lines = [f"{where} → {outcomes[i]}", note]
         room = ax.get_position().width * fig.get_figwidth() * 25.4        # mm, the panel's width
         if not note and measured_width(lines[0], TEXT_PT) > room:    # too wide for its panel: the outcome below
