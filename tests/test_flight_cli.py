@@ -1,5 +1,6 @@
 """``windtunnel fly`` and the rail-exit line of ``windtunnel analyze``."""
 import json
+import re
 
 import pytest
 
@@ -14,6 +15,18 @@ def test_fly_prints_the_flight_beside_the_hand_method(run_cli):
     for text in ("rail exit", "margin there", "apogee", "memo hand method", "best delay", "descent rate",
                  "landing", "eq. 26", "drag coefficient against Mach"):
         assert text in out
+
+
+def test_the_rail_exit_cg_keeps_its_tenth_of_a_mm(run_cli):
+    """Off a 36 in rail at 5° in 12 mph the Alpha's rail exit read "CG 183 mm, CP 223.3 mm" (:.4g drops 183.0's
+    .0): every CG and CP of fly's margin rows now has analyze's digits, the JSON's rail-exit CG to 0.1 mm."""
+    args = ("fly", ALPHA, "--motor", "C6-7", "--rail", "36 in", "--angle", "5", "--wind", "12 mph")
+    code, out, err = run_cli(*args)
+    assert code == 0, err
+    rail_cg = json.loads(run_cli(*args, "--json")[1])["flight"]["rail_exit"]["cg"] * 1000
+    assert f"(CG {rail_cg:.1f} mm, CP " in out, out
+    margins = [line for line in out.splitlines() if "cal (CG " in line]
+    assert len(margins) == 3 and all(re.search(r"\(CG \d+\.\d mm, CP \d+\.\d mm\)", m) for m in margins), margins
 
 
 def test_fly_json_has_the_numbers(run_cli):

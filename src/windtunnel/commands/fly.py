@@ -587,6 +587,12 @@ def _cal(rocket, margin: float) -> str:
     return "not assessed, incomplete" if rocket.incomplete else f"{margin:.2f} cal"
 
 
+def _at(x_si: float, unit: str) -> str:
+    """A CG or CP from the nose tip with analyze's digits: "183.0 mm", not :.4g's "183 mm" beside "223.3 mm"."""
+    from ..present.drawing import units_text
+    return units_text(x_si, unit, si=True)
+
+
 def _json(rocket, launch, drag, flight, hand, plot_path, in_wind=None) -> dict:
     from ..analysis import configuration_dict
     from ..flight.rail import site_dict
@@ -753,8 +759,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
             row("  rail too short", short)
         elif unguided := rail_unguided(rocket, launch.rail_length):
             row("  no guide", unguided)
-        row("  margin there", f"{_cal(rocket, re.margin_calibers)} ({_cg_word(rocket)} {units.to(re.cg, lu):.4g} "
-                              f"{lu}, CP {units.to(re.cp, lu):.4g} {lu})")
+        row("  margin there", f"{_cal(rocket, re.margin_calibers)} ({_cg_word(rocket)} {_at(re.cg, lu)}, "
+                              f"CP {_at(re.cp, lu)})")
     if dyn:
         seed = (dyn.wind or {}).get("seed")   # (a turbulent wind's: one draw of its gusts)
         row("  angle of attack", f"{math.degrees(dyn.alpha_rail_exit):.1f}° at rail exit, "
@@ -779,8 +785,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
         if p is not None:
             where = (f"{p.dynamic_pressure / 1e3:.1f} kPa at {p.time:.2f} s, Mach {p.mach:.2f}: "
                      if p.what == "max q" else "")
-            row(label, f"{where}{_cal(rocket, p.margin_calibers)} ({_cg_word(rocket)} {units.to(p.cg, lu):.4g} "
-                       f"{lu}, CP {units.to(p.cp, lu):.4g} {lu})")
+            row(label, f"{where}{_cal(rocket, p.margin_calibers)} ({_cg_word(rocket)} {_at(p.cg, lu)}, "
+                       f"CP {_at(p.cp, lu)})")
     row("max acceleration", f"{f.max_acceleration:.0f} m/s² ({f.max_acceleration / 9.80665:.1f} g)")
     # a late ejection's fall outran the climb: what the deployment meets, not the climb (with nothing deployed
     # before landing, the impact row below says it)
