@@ -384,3 +384,24 @@ def test_a_cg_measured_with_no_motor_in_the_design_is_not_called_the_cg_ready_to
         in out and "the motor burning where its mount holds it" not in out, out
     code, out, err = run_cli("analyze", mesh, "--cg", "255 mm", "--mass", "120 g", "--motor", "C6-5")
     assert "the motor burning where its mount holds it" in out, out   # with a motor: as before
+
+
+@pytest.mark.parametrize("design", ["alpha.toml", "four_fin_cone.toml", "supersonic.toml"])
+def test_the_nose_tip_label_stands_clear_of_the_outline(design):
+    """The cutout's "nose tip" stood 3 mm above the centre line, 1 mm aft of the tip: the Alpha's ogive outline
+    ran through the word. It now stands above the outline over the word's length: no line of the cutout to cut
+    along crosses it."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.patches import PathPatch
+    from shapely.geometry import Polygon, box
+
+    sheet = worksheet.build(windtunnel.load(EXAMPLES / design))
+    fig = next(f for f in sheet.figures if any(t.get_text() == "nose tip" for t in f.texts))
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    label = next(t for t in fig.texts if t.get_text() == "nose tip").get_window_extent(renderer)
+    word = box(label.x0, label.y0, label.x1, label.y1)
+    outlines = [p for p in fig.patches + fig.artists if isinstance(p, PathPatch)]
+    assert outlines
+    for patch in outlines:
+        for ring in patch.get_path().transformed(patch.get_transform()).to_polygons():
+            assert not Polygon(ring).exterior.intersects(word), (design, label)

@@ -18,6 +18,8 @@ OUTLINE_FILL = "#fff3c4"    # a colour nothing else on the page has: a test find
 CHECK_FILL = "#202020"
 OVERLAP = 20.0              # mm that neighbouring sheets share
 CHECK_BAR = 100.0           # mm
+TIP_LABEL_WIDTH = 14.0      # mm: "nose tip" or "fore end" at 7 pt, with room
+TIP_LABEL_GAP = 1.0         # mm between the outline and the label above it
 RULER = 14.0                # mm below the drawing for the scale from the nose tip
 FOOT = 22.0                 # mm at the foot of a sheet for the check bar and its words
 ROLL_SIZE = 9.0             # pt: the line saying the fin roll the outline is drawn at
@@ -66,6 +68,14 @@ def _path(polygon):
     vertices = np.concatenate(rings)
     codes = np.concatenate([[Path.MOVETO] + [Path.LINETO] * (len(r) - 2) + [Path.CLOSEPOLY] for r in rings])
     return Path(vertices, codes)
+
+
+def _top_near_tip(shape, width: float = TIP_LABEL_WIDTH) -> float:
+    """The outline's height (mm above the centre line) over the first ``width`` mm aft of the nose tip, where the
+    tip's label stands."""
+    from shapely.geometry import box
+    near = shape.intersection(box(0.0, 0.0, width, max(shape.bounds[3], 0.0) + 1.0))
+    return 0.0 if near.is_empty else max(near.bounds[3], 0.0)
 
 
 def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll_words: str = "",
@@ -126,8 +136,8 @@ def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll
         if t.z0 <= 0.0 <= t.z1:
             fig.add_artist(Line2D([cx0 + ox, cx1 + ox], [oz, oz], transform=mm, color=GREY, lw=0.5,
                                   ls=(0, (4, 3)), snap=False))
-        if t.x0 <= 0.0 < t.x1 and t.z0 <= 0.0 <= t.z1:
-            fig.text(*at(1.0, 3.0), tip, transform=mm, fontsize=7, color=GREY)
+        if t.x0 <= 0.0 < t.x1 and t.z0 <= 0.0 <= t.z1:   # above the outline: at 3 mm up a pointed nose crossed it
+            fig.text(*at(1.0, TIP_LABEL_GAP + _top_near_tip(shape)), tip, transform=mm, fontsize=7, color=GREY)
         # trim lines on the edges this sheet is glued under its neighbours with, and the alignment marks
         for edge in ([t.x0] if t.column > 0 else []):
             fig.add_artist(Line2D([edge + ox] * 2, [t.z0 + oz, t.z1 + oz], transform=mm, color=INK, lw=0.6,
