@@ -60,6 +60,17 @@ def test_max_crosswind_is_the_rail_exit_speed_times_tan_alpha_limit(run_cli):
     assert f"max crosswind at rail exit {env['max_crosswind']:.1f} m/s" in out
 
 
+def test_a_margin_that_holds_to_90_degrees_is_said_as_no_crosswind_limit(run_cli):
+    """The Alpha on a 1/2A3-4T keeps 1 cal to 90° (JSON: no alpha_limit, no max_crosswind), and its envelope line
+    read "max crosswind at rail exit any (leaving the rail …": it now says "no crosswind limit at rail exit"."""
+    args = (EXAMPLES / "alpha.toml", "--motor", "Estes 1/2A3-4T")
+    env = analyze_json(run_cli, *args)["envelope"]
+    assert env["alpha_limit_deg"] is None and env["max_crosswind"] is None
+    code, out, err = run_cli("analyze", *args)
+    assert code == 0, err
+    assert "; no crosswind limit at rail exit (leaving the rail at " in out and "rail exit any" not in out, out
+
+
 def test_required_margin_moves_the_limit_angle(run_cli):
     design = EXAMPLES / "alpha.toml"
     one = analyze_json(run_cli, design)["envelope"]

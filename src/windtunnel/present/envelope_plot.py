@@ -43,11 +43,11 @@ def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
         top.set_xticks(ticks)
         top.tick_params(labelsize=6, pad=1)
         w = env.max_crosswind
-        wind = "any" if w is None or not math.isfinite(w) else f"{w:.1f}"
+        wind = "no max" if w is None or not math.isfinite(w) else f"max {w:.1f}"
         # (the limit is a wind given at 10 m: the crosswind it gives at the rail's top, on the day's profile)
         limit = f"{env.limit_at_rail_top:.1f}" + ("" if abs(env.rail_top_ratio - 1.0) < 1e-3 else
                                                   f" ({env.wind_limit:.1f} at {height_text(env.wind_height)})")
-        top.set_xlabel(f"crosswind at rail exit, m/s · max {wind} · limit {limit}", fontsize=6.5,
+        top.set_xlabel(f"crosswind at rail exit, m/s · {wind} · limit {limit}", fontsize=6.5,
                        labelpad=2, color=WARN if w is not None and w < env.limit_at_rail_top else INK)
     else:
         ax.set_title("margin against α (no rail exit: no crosswind scale)", fontsize=6.5, pad=2)

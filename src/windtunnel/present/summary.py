@@ -79,8 +79,9 @@ def envelope_line(env, launch: str = "at launch") -> str:
     if env.rail_speed is not None:
         w = env.max_crosswind
         mach = getattr(env.model, "mach", None)   # (the CP against α at the rail exit's Mach: checks.assess)
-        text += (f"; max crosswind at rail exit {'any' if not math.isfinite(w) else f'{w:.1f} m/s'} "
-                 f"(leaving the rail at {env.rail_speed:.1f} m/s" + ("" if mach is None else f", Mach {mach:.2f}")
+        text += ("; no crosswind limit at rail exit " if not math.isfinite(w) else   # (not "… rail exit any")
+                 f"; max crosswind at rail exit {w:.1f} m/s ")
+        text += (f"(leaving the rail at {env.rail_speed:.1f} m/s" + ("" if mach is None else f", Mach {mach:.2f}")
                  + (f";{rail_said(env)}" if env.rail_tilt else "")
                  + f"; wind limit {env.wind_limit:.1f} m/s" + (   # (given at its height; the crosswind at the top)
                      "" if abs(env.rail_top_ratio - 1.0) < 1e-3 else
