@@ -11,6 +11,7 @@ from ..model import moved_by, moved_by_mass, moved_note
 from ..envelope import rail_said
 from ..stability import margin_text
 from . import spent_stage
+from .report_text import area_text
 
 
 # The flights of analyze's checks are flown in the launch site's air (the design's [launch] site_altitude and
@@ -78,8 +79,9 @@ def envelope_line(env, launch: str = "at launch") -> str:
     if env.rail_speed is not None:
         w = env.max_crosswind
         mach = getattr(env.model, "mach", None)   # (the CP against α at the rail exit's Mach: checks.assess)
-        text += (f"; max crosswind at rail exit {'any' if not math.isfinite(w) else f'{w:.1f} m/s'} "
-                 f"(leaving the rail at {env.rail_speed:.1f} m/s" + ("" if mach is None else f", Mach {mach:.2f}")
+        text += ("; no crosswind limit at rail exit " if not math.isfinite(w) else   # (not "… rail exit any")
+                 f"; max crosswind at rail exit {w:.1f} m/s ")
+        text += (f"(leaving the rail at {env.rail_speed:.1f} m/s" + ("" if mach is None else f", Mach {mach:.2f}")
                  + (f";{rail_said(env)}" if env.rail_tilt else "")
                  + f"; wind limit {env.wind_limit:.1f} m/s" + (   # (given at its height; the crosswind at the top)
                      "" if abs(env.rail_top_ratio - 1.0) < 1e-3 else
@@ -163,7 +165,7 @@ def _tables(a: Analysis) -> list[str]:
         lines += [f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
                   f"  centre of lateral area  {_fmt(a.lateral.centroid, lu, digits=ld):>12}   "
                   + (f"at roll {math.degrees(a.lateral.roll_angle):.0f}°, " if turns_with_roll(r) else "")
-                  + f"area {units.to(a.lateral.area, lu) * units.to(1, lu):.4g} {lu}²"]
+                  + f"area {area_text(a.lateral.area, lu)}"]   # 11,250 mm², not 1.125e+04
         if "cp_high_alpha" in a.extras:
             lines.append(f"  {'CP at 90° (high α)':<24}{_fmt(a.extras['cp_high_alpha'], lu, digits=ld):>12}")
         if "cp_at_alpha" in a.extras:
