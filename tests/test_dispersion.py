@@ -569,3 +569,17 @@ def test_an_ork_dispersion_says_its_saved_simulations_wind_and_rod(run_cli):
     printable = pods.with_name("3d-printable-nose-cone-and-fins.ork")   # (its saved rod is the 1 m rail's)
     code, out, err = run_cli("dispersion", printable, "-n", "1", "--workers", "1", "--json", "--wind", "2 m/s")
     assert code == 0 and json.loads(out)["warnings"] == [], err
+
+
+def test_an_ellipses_centre_is_said_by_its_side_of_the_pad():
+    """The README's dispersion printed "centre 599 m east, -24 m north": a centre south (or west) of the pad is said
+    so, in whole metres, from the landings' own mean."""
+    rng = np.random.default_rng(5)
+    rows = [{"landing_east": e, "landing_north": n, "min_margin_cal": 2.0, **{k: 1.0 for k in ds.SPREAD},
+             "ready": "go", "failed_checks": ""}
+            for e, n in zip(rng.normal(-61.0, 20.0, 100), rng.normal(-24.0, 10.0, 100))]
+    facts = ds.summary(rows, 1.0)
+    east, north = (round(float(np.mean([r[k] for r in rows]))) for k in ("landing_east", "landing_north"))
+    assert east < 0 and north < 0
+    for line in ds.ellipse_lines(facts["landing_ellipses"])[:3]:
+        assert f"centre {-east} m west, {-north} m south;" in line and "-" not in line.split("centre")[1]

@@ -108,7 +108,8 @@ def test_unstable_pivot_table_ends_the_restoring_range_ahead_of_the_cp(capsys):
     main(["pivot", str(EXAMPLES / "unstable.toml")])
     out = capsys.readouterr().out
     assert "0.0 mm    156.6 mm   restoring: returns to 0° from any angle up to 90°" in out
-    assert "158.6 mm    218.4 mm   leaves 0° and trims at 0°–87° (stable)" in out
+    # (a pivot just behind the CP trims a hair off 0°: "leaves 0° and trims at 0°" said nothing)
+    assert "158.6 mm    218.4 mm   leaves 0° and trims at 0.3°–87° (stable)" in out
     assert "(returns all the way to 0° only ahead of 157.8 mm)" in out
 
 
@@ -223,3 +224,9 @@ def test_page_one_says_where_the_sign_off_went(tmp_path, capsys, args):
     signed = next(i for i, page in enumerate(pages) if SIGN_OFF in page) + 1
     assert signed > 1 and f"Range safety check (sign-off) on page {signed}." in pages[0], pages[0][-300:]
     assert SIGN_OFF not in pages[0]
+
+
+def test_a_balance_below_one_degree_is_said_to_a_tenth():
+    from windtunnel.pivot import _span
+    assert [_span([0.34, 87.2]), _span([0.02, 5.0]), _span([1.4]), _span([0.96, 1.2])] == \
+        ["0.3°–87°", "just off 0°–5°", "1°", "1°"]

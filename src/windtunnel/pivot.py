@@ -124,7 +124,15 @@ def pattern(s: Sweep) -> np.ndarray:
 
 def _span(angles_deg: list[float]) -> str:
     lo, hi = min(angles_deg), max(angles_deg)
-    return f"{lo:.0f}°" if hi - lo < 0.5 else f"{lo:.0f}°–{hi:.0f}°"
+    return _angle(lo) if hi - lo < 0.5 else f"{_angle(lo)}–{_angle(hi)}"
+
+
+def _angle(degrees: float) -> str:
+    """An angle of a balance in whole degrees, one below 1° to a tenth: a pivot just behind the CP trims a hair
+    off 0°, which whole degrees said as "leaves 0° and trims at 0°"."""
+    if degrees >= 0.95:
+        return f"{degrees:.0f}°"
+    return f"{degrees:.1f}°" if degrees >= 0.05 else "just off 0°"
 
 
 DOWNSTREAM = math.radians(3)    # a trim this close to 180° is pointing downstream (as ``outcome_of`` says)

@@ -163,13 +163,20 @@ def ellipse_lines(ellipses: list[dict]) -> list[str]:
     """The summary's lines of the landing ellipses (``ellipse``): each with what it holds of the landings."""
     lines = [f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
              f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, "
-             f"centre {round(e['east'])} m east, {round(e['north'])} m north"   # (no "-0 m")
+             f"centre {_towards(e['east'], 'east', 'west')}, {_towards(e['north'], 'north', 'south')}"
              f"; holds {100 * e['holds']:.0f} % of the landings ({share_text(e)} if normal)"
              + (f", reaches {e['beyond']:.0f} m past the farthest that way" if e["beyond"] >= 0.5 else "")
              for e in ellipses]
     # (a wind drawn below 0 is drawn again: no normal scatter, and none lands upwind)
     return lines + ["  the ellipses are a normal fit to the landings' covariance, not where they can land: what "
                     "each holds of these landings is said beside it"] if lines else []
+
+
+def _towards(metres: float, ahead: str, behind: str) -> str:
+    """An offset from the pad along one axis in whole metres, named by its side: "24 m south", not "-24 m north"
+    (and no "-0 m")."""
+    whole = round(metres)
+    return f"{abs(whole)} m {ahead if whole >= 0 else behind}"
 
 
 def _probabilities(facts: dict, staged: bool) -> list[str]:
