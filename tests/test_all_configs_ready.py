@@ -95,6 +95,7 @@ def test_a_configuration_refused_is_its_rows_error_and_the_table_goes_on(run_cli
     error: the configurations after it, fine, were never shown."""
     from windtunnel.commands import configs
     from windtunnel.errors import InputError
+    from windtunnel.judging import configs as judged   # (analyze's rows are judged there, fly's flown here)
     real = configs.load_input
 
     def refusing(path, **inputs):
@@ -102,6 +103,7 @@ def test_a_configuration_refused_is_its_rows_error_and_the_table_goes_on(run_cli
             raise InputError(path, "stage 1.motor", "refused for the test")
         return real(path, **inputs)
     monkeypatch.setattr(configs, "load_input", refusing)
+    monkeypatch.setattr(judged, "load_input", refusing)
     code, out, err = run_cli(command, PRINTABLE, "--all-configs", "--json")
     assert code == 0, err
     rows = json.loads(out)["motor_configurations"]

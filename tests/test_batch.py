@@ -380,7 +380,7 @@ def test_an_ork_whose_other_configurations_are_no_go_says_so_in_its_row_and_repo
 
 def test_an_ork_of_one_configuration_judges_no_other(run_cli, tmp_path, monkeypatch):
     """Only a file of several configurations has others to judge: batch of the rest does no extra work."""
-    from windtunnel.commands import configs
+    from windtunnel.judging import configs
 
     def judged_rows(*args, **kwargs):
         raise AssertionError("judged another configuration")

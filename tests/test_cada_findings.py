@@ -56,7 +56,7 @@ def test_a_cg_measured_from_the_tail_is_named(run_cli):
 def test_the_report_sign_off_shows_the_stated_builds_cg(run_cli):
     """The report's sign-off read only "given 160.0 mm (--cg)" for a solid-PLA mesh: the parts' CG stands beside."""
     from windtunnel import load
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.present import report, report_summary
     parts = analyze(run_cli, ALPHA_STL, "--material", "PLA", "--with", ALPHA_EXTRAS)["launch"]["cg"]
     rocket = load(ALPHA_STL, material="PLA", extras=ALPHA_EXTRAS)

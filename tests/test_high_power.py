@@ -215,7 +215,7 @@ def test_the_report_says_on_its_first_page_that_openrocket_flew_from_another_rai
     """The report's page 1 said NO-GO on the crosswind at the default 1 m rail; that OpenRocket's simulation used a
     10 ft rod (GO there) was on page 8, the method's. The summary's facts now say it beside the rail exit."""
     from pathlib import Path
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.inputs import load
     from windtunnel.present.report_summary import _flight_facts
     ork = Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork"

@@ -109,7 +109,7 @@ def test_a_nose_cone_alone_gives_no_cp_of_a_rocket(run_cli):
 # --- 3. an airframe of no mass: no CG at the nose tip, no flight of its motor alone -----------------------
 
 def test_a_massless_airframe_draws_no_cg_and_flies_nothing(run_cli, ork):
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     from windtunnel.present.report_summary import stations
 
@@ -523,7 +523,7 @@ def test_a_model_missing_a_part_is_not_flown_as_if_whole(run_cli, tmp_path):
     code, _, err = run_cli("fly", path)
     assert code == 2 and "not of the whole rocket" in err and "burns in the same stage as C6" in err
     assert len(err.strip().splitlines()) == 1
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     pages = [" ".join(t.get_text() for t in f.texts) for f in report.build(analyze_command.run(rocket, design=path))]
     assert any("Not flown: the model is not of the whole rocket" in p for p in pages)   # no burn of its parts
@@ -570,7 +570,7 @@ def test_a_measured_cg_of_a_model_missing_its_motor_is_the_launch_cg_in_every_vi
     measured value given with --cg", --json nulled it and the report's sign-off said "not predicted". A balance
     point measured ready to fly, motor in place, is the launch CG the margin needs: every view gives it; the mass,
     the burnout CG (the motor's burn unknown) and every margin stay unassessed."""
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     path = ork("Z999")
     code, text, err = run_cli("analyze", path, "--cg", "150 mm")
@@ -597,7 +597,7 @@ def test_a_motor_not_found_reports_the_airframe_without_it_and_no_share_of_the_r
     """The report said "Mass breakdown without a motor" and headed its one state "without a motor" for a design
     that names one, and gave each part's share of a total that lacks the motor; the terminal showed "—" for the
     mass the report calls "not assessed"."""
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     path = ork("Z999")
     a = analyze_command.run(windtunnel.load(path), design=path)
@@ -697,7 +697,7 @@ def test_a_measured_cg_of_a_model_missing_its_motor_says_the_burn_is_missing(run
     """analyze --cg on an .ork whose motor is not found said "the motor's mass is missing from the CG" beside the
     CG it was given: what is missing is the burn (the burnout CG) and the mass, as the table says ("not known" at
     burnout only). Without --cg the words stay."""
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     path = ork("Z999")
     without = analysis_json(run_cli, path)["reason"]

@@ -92,7 +92,7 @@ def test_a_dispersion_sample_in_a_wind_past_the_code_is_no_go():
 def test_the_reports_flight_line_says_the_wind_it_flew_in():
     """The report's page 1 read "Flight (no wind, …, rigid method)" of the flight in the --wind it was given."""
     from windtunnel import load
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present.report_summary import _flight_facts
     windy = analyze_command.run(load(ALPHA), design=ALPHA, flight_wind_text="5 m/s")
     assert windy.extras["flight_facts"]["wind_speed"] == 5.0

@@ -78,7 +78,7 @@ def test_a_with_file_mass_behind_the_aft_end_names_the_unit_it_fits_in(run_cli, 
 def test_a_weighed_mass_says_what_the_with_parts_add_and_the_ready_to_fly_reading(tmp_path):
     """--mass "143 g" (the rocket ready to fly, a --cg measured beside it) flew as 166.1 g, its C6 counted
     twice, a false no-go on the rail exit: the warning says what was added, and the --mass that means 143 g."""
-    from windtunnel.commands.common import load_input
+    from windtunnel.judging.load import load_input
     extras = _extras(tmp_path, C6)
     _, rocket = load_input(str(MESH), None, None, None, None, None, None, None, "40 g", str(extras), None, None)
     motor = rocket.motor.motor.total_mass * 1000

@@ -69,7 +69,7 @@ def test_a_time_step_no_method_steps_is_refused(run_cli):
 
 def test_a_bare_wind_height_is_in_the_design_unit_as_its_launch_table_reads_it(run_cli, write_design):
     """`--wind-height 10` in a mm file flew 10 m, where `[launch] wind_height = 10` is refused as 10 mm."""
-    from windtunnel.commands.fly import wind_height
+    from windtunnel.judging.day import wind_height
     line = refused(run_cli, "fly", ALPHA, "--wind", "3", "--wind-height", "10")
     assert 'error: --wind-height: 10 mm is not the height a wind speed is measured at' in line
     assert line.endswith('did you mean "10 m" or "10 ft"?')   # (both fit: the metric file's first)
@@ -113,7 +113,7 @@ def test_a_bare_wind_height_in_an_inch_file_that_fits_feet_and_metres_names_both
 
 def test_a_bare_site_altitude_is_in_feet_in_a_foot_design(run_cli):
     """`--site-altitude 4600` in a foot design flew 4600 m where its `site_altitude = 4600` is 4600 ft."""
-    from windtunnel.commands.fly import site_altitude
+    from windtunnel.judging.day import site_altitude
     assert site_altitude("4600", "ft") == pytest.approx(4600 * 0.3048)
     assert site_altitude("1190", "m") == site_altitude("1190 m", "ft") == site_altitude("1190 m", "mm") == 1190.0
 

@@ -178,7 +178,7 @@ def test_the_mass_breakdowns_colours_have_a_key():
     # two_stage's sustainer motor (carried unlit, a given mass: orange) beside the booster's (lit: red) had no key
     import matplotlib.colors
     import matplotlib.pyplot as plt
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.present.report_components import BAR_COLOURS, _mass_bars, breakdown
     design = EXAMPLES / "two_stage.toml"
     a = run(windtunnel.load(design), design=design)

@@ -8,7 +8,7 @@ import pytest
 
 import windtunnel
 from windtunnel import stability
-from windtunnel.commands import analyze as analyze_command
+from windtunnel.judging import analysis as analyze_command
 from windtunnel.present import report
 
 from conftest import EXAMPLES

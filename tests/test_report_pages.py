@@ -13,7 +13,7 @@ import pytest
 
 import windtunnel
 from windtunnel import stability
-from windtunnel.commands.analyze import run
+from windtunnel.judging.analysis import run
 from windtunnel.present import drawing, report
 from windtunnel.present.report_layout import Pages
 from windtunnel.present.report_summary import stations, summary_page

@@ -25,7 +25,7 @@ def summary_pdf(design: Path, paper: str, out: Path) -> list[str]:
     from matplotlib.backends.backend_pdf import PdfPages
 
     import windtunnel
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.present import report
     from windtunnel.present.report_summary import summary_page
 
@@ -137,7 +137,7 @@ def test_a_sign_off_on_its_own_page_names_what_it_signs():
     import matplotlib as mpl
 
     import windtunnel
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.present import report
     from windtunnel.present.report_summary import sign_off
 
@@ -176,7 +176,7 @@ def test_the_sign_off_names_every_setting_the_verdict_was_judged_by():
     path checks) were named nowhere; a design's `rail_length = "8 ft"` in an inch file was signed as "2.44 m rail":
     the rail is in the file's unit."""
     import windtunnel
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.present.report_summary import _judged_by
 
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")

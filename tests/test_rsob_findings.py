@@ -101,7 +101,7 @@ def test_a_class_not_known_takes_the_high_power_side_and_says_the_models():
 
 def test_the_report_page_1_has_the_launch_site_and_keeps_its_sign_off():
     from test_honest_words import _report_text
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     path = EXAMPLES / "alpha.toml"
     page = _report_text(report.build(analyze_command.run(windtunnel.load(path), design=path)))[0]
@@ -176,7 +176,7 @@ def test_a_design_files_rail_button_is_weighed_from_its_material_not_said_measur
 
 def test_the_reports_masses_given_leave_out_a_computed_button(write_design):
     from test_honest_words import _report_text
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     path = write_design(BUTTONED.replace("{extra}", ""))
     pages = _report_text(report.build(analyze_command.run(windtunnel.load(path), design=path)))

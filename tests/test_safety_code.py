@@ -216,7 +216,7 @@ def test_the_report_checklist_and_the_terminal_show_the_class(run_cli):
     """A range safety officer reads it on page 1's checklist and in analyze's table: the supersonic example's
     J540R (1,146 N·s, a J) needs Level 2."""
     from test_honest_words import _report_text
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     path = EXAMPLES / "supersonic.toml"
     page = _report_text(report.build(analyze_command.run(windtunnel.load(path), design=path)))[0]

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from windtunnel.commands.analyze import staged_flight
+from windtunnel.judging.analysis import staged_flight
 from windtunnel.flight.rail import Launch
 
 TWO_STAGE_TOML = Path(__file__).parents[1] / "examples" / "two_stage.toml"

@@ -152,7 +152,7 @@ def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli
     the crosswind it meets leaving the rail, α ≈ atan(U(z)/V) with the wind's power-law profile at the rail
     exit's height (the rocket has not turned into the wind yet); the sustainer, already flying into the
     wind, meets less."""
-    from windtunnel.commands.analyze import staged_flight
+    from windtunnel.judging.analysis import staged_flight
     from windtunnel.flight.trajectory import Launch
     from windtunnel.flight.wind import Wind
 
@@ -295,7 +295,7 @@ def test_a_staged_flight_in_wind_has_its_turn_from_the_rail_checked(run_cli):
     """flight_path was read of single-stage flights only: a stack turning into the wind was not. It is the
     turn from the launch rail by the last stage's burnout: off a vertical rail, the angle from the vertical of
     the sustainer's velocity at its burnout (read here from its samples), and it grows with the wind."""
-    from windtunnel.commands.analyze import staged_flight
+    from windtunnel.judging.analysis import staged_flight
     from windtunnel.flight.trajectory import Launch
     from windtunnel.flight.wind import Wind
 

@@ -42,7 +42,7 @@ def test_a_sweep_row_of_a_staged_design_has_analyzes_checks(run_cli, tmp_path):
 
 def test_a_study_assessment_of_a_staged_flight_equals_analyzes_check_by_check():
     from windtunnel import load
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.inputs import staged
     from windtunnel.inputs.design.launch import launch_conditions
     from windtunnel.studies.assess import Conditions, assess, with_own_launch

@@ -635,7 +635,7 @@ def test_fly_refuses_each_variant_that_fly_refuses_in_its_words(run_cli, write_d
 def test_a_studys_assessment_flies_what_analyze_flies():
     """batch and sweep rows (studies.assess) flew the max-Mach flight of a model analyze does not fly (a part
     missing): each now flies exactly when analyze does."""
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.studies.assess import assess
     whole = windtunnel.load(ALPHA)
     part = dataclasses.replace(whole, incomplete=("its tube fins are not modelled",))

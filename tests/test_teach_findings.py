@@ -179,7 +179,7 @@ def test_a_pivot_range_of_one_pivot_is_that_pivot(run_cli):
 
 
 def test_the_rail_is_said_as_typed_with_its_si_value(run_cli):
-    from windtunnel.commands.analyze import run
+    from windtunnel.judging.analysis import run
     from windtunnel.present.report_summary import _settings_words
 
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--rail", "3 ft")

@@ -270,7 +270,7 @@ def test_a_fin_cans_report_has_no_cp_of_a_rocket(tmp_path):
     are not there, and the components page says why; each part's own CP stays in its table."""
     from pypdf import PdfReader
 
-    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.judging import analysis as analyze_command
     from windtunnel.present import report
     rocket = windtunnel.load(REAL / "c18_mala_raketka1.stl")
     report.write(analyze_command.run(rocket), tmp_path / "c18.pdf")

@@ -5,7 +5,7 @@ import tomllib
 import pytest
 
 from windtunnel import materials, units
-from windtunnel.commands.fly import site_altitude
+from windtunnel.judging.day import site_altitude
 from windtunnel.errors import InputError
 from windtunnel.inputs import design
 from windtunnel.inputs.design.keys import COMPONENT_KEYS, unknown_key_hint

@@ -1,11 +1,13 @@
 """``windtunnel batch``: many design, mesh and OpenRocket files, one table row each (and each one's report)."""
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import click
 
 from ..errors import InputError
+from ..judging.analysis import thresholds, wind_limit
 from . import analyze as analyze_command
 from .common import (check_table_target, engine_options, exit_on_bugs, paper_option, study_table, to_json, write_table,
                      wrote_line)
@@ -33,9 +35,9 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     """Analyse FILES (designs, meshes, .ork; folders and quoted globs too): one row each, errors in their row."""
     from ..studies import batch, engine
     from ..studies.rows import BATCH_COLUMNS, columns
-    from .fly import rail_length
+    from ..judging.day import rail_length
 
-    analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
+    thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     paths, left_out, notes = batch.expand(list(files))
     for line in notes:   # one empty folder among the class's does not stop the batch; a repeat is one row
         click.echo(f"batch: {line}", err=True)
@@ -75,11 +77,12 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
                            f"{path} is {report}", err=True)
         reports = [str(p) for p in named]
     options = batch.BatchOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
-                                 wind_limit=analyze_command.wind_limit(wind_limit_text),
+                                 wind_limit=wind_limit(wind_limit_text),
                                  rail_length=rail_length(rail_text), rail_given=rail_text is not None, paper=paper,
                                  mesh={k: v for k, v in mesh.items() if v is not None},
                                  typed=dict(rail_text=rail_text, wind_limit_text=wind_limit_text),
                                  motors=tuple(motor_specs))
+    options = dataclasses.replace(options, report_lines=_report_lines(paths, reports, options))
     items = [(i, str(p), r) for i, (p, r) in enumerate(zip(paths, reports))]
     rows = engine.run(batch.run_chunk, lambda chunk: (chunk, options), items, workers=workers, scheduler=scheduler,
                       progress=not as_json, timeout=timeout, label="batch")
@@ -104,6 +107,18 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
 
 
 command.params += [p for p in analyze_command.command.params if p.name in SHARED]
+
+
+def _report_lines(paths: list[Path], reports: list[str | None], options) -> dict:
+    """Each report's record of how it was made, by its path: the ``windtunnel report`` line that writes it with the
+    batch's ``options`` (the mesh options for a mesh alone)."""
+    from ..inputs import MESH_SUFFIXES
+    from .report import command_line
+    given = {"mach": options.mach, "min_margin": options.min_margin, "max_margin": options.max_margin,
+             **options.typed, "paper": options.paper, "motor_specs": options.motors}
+    return {report: command_line(path, report, {**(options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}),
+                                                **given})
+            for path, report in zip(paths, reports) if report is not None}
 
 
 def _exit_if_none_read(rows: list[dict]) -> None:

@@ -9,8 +9,9 @@ import click
 from ..option_rules import SPANS
 from ..typed_lengths import balance_point
 from ..units import split as split_unit
-from .common import (AngleNotRadians, Finite, as_it_is, check_outputs, input_files, input_options,
-                     load_input, mach_option, needs_a_body, parse_speed, refused)
+from .common import (AngleNotRadians, Finite, as_it_is, check_outputs, input_files, input_options, mach_option,
+                     needs_a_body)
+from ..judging.load import load_input, parse_speed, refused
 from .pivot import coefficient_options, coefficients_from
 
 

@@ -8,9 +8,11 @@ import click
 
 from ..errors import InputError
 from ..option_rules import SPANS
+from ..judging.analysis import thresholds, wind_limit
 from . import analyze as analyze_command
-from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, load_input,
-                     refused, to_json, write_table)
+from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, to_json,
+                     write_table)
+from ..judging.load import load_input, refused
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text", "wind_limit_text")   # analyze's, so both read alike
 NORMAL = "normal, the ± as 1σ"
@@ -59,9 +61,9 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions
     from ..studies.dispersion_summary import flights, summary, summary_text
-    from .fly import _turbulence, bare_turbulence_said, launch_from, rail_length, refuse_without_wind
+    from ..judging.day import _turbulence, bare_turbulence_said, launch_from, rail_length, refuse_without_wind
 
-    analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
+    thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     limits.check("dispersion_samples", count, "", "-n")
     check_plot_format(plot_path)
     check_table_target(output, (design,))
@@ -103,7 +105,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     if cg_text and (typed := _bare_cg(cg_text, rocket.length_unit)):
         bare["cg"] = typed
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
-                                wind_limit=analyze_command.wind_limit(wind_limit_text, rocket.length_unit),
+                                wind_limit=wind_limit(wind_limit_text, rocket.length_unit),
                                 rail_length=launch.rail_length, atmosphere=launch.atmosphere, seed=seed)
     from ..studies import dispersion, dispersion_staged
     run_chunk, flown = (dispersion.run_chunk, rocket) if stack is None else (dispersion_staged.run_chunk, stack)
@@ -142,7 +144,7 @@ def _stack(design, config):
     cannot fly alone (a mass or a part missing) is refused, as fly refuses it."""
     from ..flight.staging import unflown
     from ..inputs.staged import stack
-    from .fly_staged import is_staged
+    from ..judging.staged import is_staged
     if not is_staged(design, {"config": config}):
         return None
     pieces = stack(Path(design), config)

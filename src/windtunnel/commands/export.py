@@ -7,7 +7,8 @@ import click
 
 from ..errors import InputError
 from ..meshing import write_mesh
-from .common import MeshUnit, check_outputs, check_target, input_files, refused
+from .common import MeshUnit, check_outputs, check_target, input_files
+from ..judging.load import refused
 
 MESH_SUFFIXES = (".stl", ".obj", ".ply")
 

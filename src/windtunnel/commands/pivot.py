@@ -10,8 +10,9 @@ from .. import limits
 from ..option_rules import SPANS
 from ..typed_lengths import balance_point
 from . import analyze as analyze_command
-from .common import (AngleNotRadians, Finite, as_it_is, check_outputs, input_files, input_options,
-                     load_input, mach_option, needs_a_body, radians_as_degrees, to_json)
+from .common import (AngleNotRadians, Finite, as_it_is, check_outputs, input_files, input_options, mach_option,
+                     needs_a_body, radians_as_degrees, to_json)
+from ..judging.load import load_input
 
 
 def parse_alpha_range(text: str):
@@ -64,8 +65,9 @@ def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_limit_tex
     rail exit with its crosswind, its CP curve at the rail exit's Mach then (envelope.py)."""
     from ..aero.alpha import at_mach
     from ..envelope import envelope, with_rail_exit
-    from .analyze import wind_limit
-    from .fly import design_rail, design_site
+    from ..judging.analysis import wind_limit
+    from .fly import design_site
+    from ..judging.day import design_rail
 
     env = envelope(exp.model, {"launch": exp.cg}, min_margin,
                    wind_limit=wind_limit(wind_limit_text, rocket.length_unit))
@@ -76,7 +78,7 @@ def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_limit_tex
                     atmosphere=design_site(path, None, None))
     state = rail_exit(rocket, launch, launch_cg=launch_cg)   # from the design's rail, in its site's air
     from ..checks import envelope_aloft, envelope_rail   # (the limit, a wind at 10 m, weighed at the rail's top)
-    from .fly import _conditions
+    from ..judging.day import _conditions
     # the design's [launch] tilt, bearing and wind: the crosswind taken across its rail and the limit at its top, as
     # analyze's (a 20° rail leaning downwind reached its α limit at 12.1 m/s at 10 m, read 13.3 across a plumb one)
     day = Launch.from_conditions(_conditions(path, {})) if path is not None else None

@@ -3,21 +3,20 @@ from __future__ import annotations
 
 import shlex
 import sys
-from pathlib import Path
 
 import click
 
 from ..errors import InputError
+from ..judging.day import DAY_OPTIONS
+from ..judging.load import INPUT_OPTIONS, load_input
+from ..present.report_file import judged
 from . import analyze as analyze_command
-from .common import check_outputs, input_files, load_input, paper_option
-from .fly import DAY_OPTIONS
+from .common import check_outputs, input_files, paper_option
 
 # The analysis and input options are analyze's own, so both commands always accept the same ones.
 SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
           "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_limit_text", "flight_wind_text",
           "motor_specs", "site_text", "temperature", *DAY_OPTIONS)
-INPUT_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill", "mass_text", "extras", "stage",
-                 "config")   # load_input's, as analyze reads its input
 
 
 @click.command("report")
@@ -43,30 +42,6 @@ def command(design, output, paper, png, **options):
     except OSError as exc:         # full disk, no permission: the old files are still in place
         raise InputError(str(output), "-o", f"cannot write the report: {exc.strerror or exc}") from None
     click.echo(f"wrote {output} ({pages} pages){f' and {png}' if png else ''}: {outcome(result)}", err=True)
-
-
-def judged(path, rocket, inputs, motor_specs, options: dict, command: str = "", others: str | None = None):
-    """(the Analysis, the ``present.report.Context``) of ``rocket``, read from ``path`` with the input options
-    ``inputs`` and ``motor_specs``, as ``report`` judges and describes it: the worst flight configuration of a
-    multi-stage design governing (with its page per configuration), an .ork's stored results beside ours and its
-    notes. ``options``: report's others as typed (--mach, --min-margin, --max-margin always; any other left out
-    not given); ``command``: the line that makes it; ``others``: configs.differing's sentence, where already made.
-    (report, and batch --report-dir's report of each file)"""
-    from ..present import report
-    from .configs import differing
-    day = dict(mach=options["mach"], min_margin=options["min_margin"], max_margin=options["max_margin"],
-               wind_limit_text=options.get("wind_limit_text"), rail_text=options.get("rail_text"),
-               flight_wind_text=options.get("flight_wind_text"), site_text=options.get("site_text"),
-               temperature=options.get("temperature"), day={name: options.get(name) for name in DAY_OPTIONS})
-    result, configs = analyze_command.judged(path, rocket, inputs, motor_specs, cg_text=options.get("cg_text"),
-                                             compare=path.suffix.lower() == ".ork", **day)
-    # the .ork's other motor configurations whose go / no-go differs, judged on the same day (a --cg is one
-    # configuration's balance point: none other is judged with it)
-    if others is None:
-        others = "" if options.get("cg_text") else differing(path, result, inputs, **day)[1]
-    sources = tuple(p for p in (path, options.get("extras")) if p)
-    return result, report.Context(sources=tuple(map(Path, sources)), command=command, configurations=tuple(configs),
-                                  other_configurations=others)
 
 
 def command_line(path, output, given: dict) -> str:

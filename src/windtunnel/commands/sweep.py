@@ -8,6 +8,7 @@ from pathlib import Path
 import click
 
 from ..errors import InputError
+from ..judging.analysis import thresholds, wind_limit
 from . import analyze as analyze_command
 from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, study_table,
                      to_json, write_table, wrote_line)
@@ -41,9 +42,9 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     from ..studies import engine, vary
     from ..studies.rows import columns
     from ..studies.sweep import CHUNK, FLOWN_CHUNK, SweepOptions, run_chunk
-    from .fly import rail_length
+    from ..judging.day import rail_length
 
-    analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
+    thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     path = Path(design)
     if path.suffix.lower() == ".ork":   # export writes the design file a sweep can vary
         raise InputError(design, "", "sweep varies the fields of a design file (.toml): export this one first "
@@ -84,7 +85,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         from ..present.study_plots import check_plottable
         check_plottable(varies)
     options = SweepOptions(mach=mach, min_margin=min_margin, max_margin=max_margin, fly=fly,
-                           wind_limit=analyze_command.wind_limit(wind_limit_text, vary.bare_unit(data, "rail_length")),
+                           wind_limit=wind_limit(wind_limit_text, vary.bare_unit(data, "rail_length")),
                            rail_given=rail_text is not None,
                            rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length"),
                                                    _design_length(path) if rail_text is not None else None))
@@ -132,7 +133,7 @@ def _say_bare_turbulence(varies, path: Path) -> None:
     """A bare turbulence below 1 read as a fraction, said as analyze says it: the varied values' (``--vary
     launch.turbulence=0.1,0.3``) where they replace the design's own, else the design's own [launch] one."""
     from ..inputs.design.launch import turbulence_fraction, turbulence_note
-    from .fly import bare_turbulence_said
+    from ..judging.day import bare_turbulence_said
     varied = next((v for v in varies if v.path == "launch.turbulence"), None)
     if varied is None:
         return bare_turbulence_said(None, None, path)

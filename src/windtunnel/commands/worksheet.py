@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import click
 
-from .common import check_outputs, input_files, input_options, load_input, needs_a_body, paper_option
+from .common import check_outputs, input_files, input_options, needs_a_body, paper_option
+from ..judging.load import load_input
 
 
 @click.command("worksheet")
@@ -30,7 +31,7 @@ def command(design, output, paper, cg_text, **inputs):
         from .fly import balanced
         rocket = balanced(path, rocket, cg_text, "the worksheet draws")
     check_outputs(input_files(path, rocket, inputs.get("extras")), o=output)
-    from .fly import launch_from
+    from ..judging.day import launch_from
     launch = launch_from(path, {})       # the design's [launch], as fly flies it
     word, said = _judged(path, given, inputs, cg_text)
     no_go = said if word == "no-go" else ""
@@ -70,6 +71,6 @@ def _ready(path, rocket, inputs, cg_text) -> str:
 def _judged(path, rocket, inputs, cg_text) -> tuple[str, str]:
     """analyze's ready word for ``rocket`` as ``_ready`` judges it, and its ready line ("" when it is go)."""
     from ..ready_line import headline
-    from .analyze import judged
+    from ..judging.analysis import judged
     result, _ = judged(path, rocket, inputs, cg_text=cg_text)
     return result.ready, headline(result, beside_verdict=True) if result.ready != "go" else ""

@@ -19,6 +19,7 @@ class BatchOptions(Conditions):
     mesh: dict = field(default_factory=dict)   # the mesh options given (--units, --axis, …), for meshes only
     typed: dict = field(default_factory=dict)  # --rail and --wind-limit as typed ("3 ft"), for the reports
     motors: tuple = ()   # --motor as typed ("C6-5", "2=C6-0"): every file flown on it, as analyze FILE --motor
+    report_lines: dict = field(default_factory=dict)   # each report's record of how it is made: its report command
 
 
 def suffixes() -> set[str]:
@@ -221,8 +222,8 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
             result = with_saved_wind(path, rocket, result, options)
             result = with_saved_rod(path, rocket, result, options)   # and from its saved rod, where shorter
             # its other motor configurations of another go / no-go, judged as analyze --all-configs judges them
-            from ..commands.configs import differing
-            from ..commands.report import INPUT_OPTIONS
+            from ..judging.configs import differing
+            from ..judging.load import INPUT_OPTIONS
             cell, others = differing(path, result, dict.fromkeys(INPUT_OPTIONS), mach=options.mach,
                                      min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs
@@ -259,16 +260,16 @@ def on_motor(path: Path, given: dict, options: BatchOptions):
     --motor M`` loads (motor_choice.motored: the one resolver and placing) and judges it (analyze.judged: its
     design's [launch], an .ork's saved wind, a staged file's stages); the cell names the motor flown and the file's
     own one it replaces."""
-    from ..commands import analyze as analyze_command
+    from ..judging.analysis import judged
+    from ..judging.load import INPUT_OPTIONS
     from ..motor_choice import motored
-    from ..commands.report import INPUT_OPTIONS
     from ..inputs import MESH_SUFFIXES, load, staged
     from ..plausibility.size import refuse_implausible
     rocket = motored(path, given, options.motors)
     refuse_implausible(rocket, str(path), "units" in given)
     inputs = {name: given.get(name) for name in INPUT_OPTIONS}
-    result, _ = analyze_command.judged(path, rocket, inputs, options.motors, mach=options.mach,
-                                       min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
+    result, _ = judged(path, rocket, inputs, options.motors, mach=options.mach,
+                       min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
     cell = " ".join(options.motors)
     if path.suffix.lower() in MESH_SUFFIXES:   # (a bare mesh carries none: batch pairs it with no --with file)
         return rocket, result, cell
@@ -290,17 +291,16 @@ def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions, ot
     options given, for a mesh), into ``report``: the same judgement and context (each flight configuration's
     page, an .ork's stored simulation beside ours and its notes), its record of how it was made that command;
     ``others``: its row's sentence of the .ork's other configurations (report.judged's), not judged twice."""
-    from ..commands import report as report_command
-    from ..commands.common import load_input
+    from ..judging.load import INPUT_OPTIONS, load_input
     from ..outputs import check_target
     from ..present import report as report_mod
+    from ..present.report_file import judged
     check_target(report, "--report-dir", (path,))
-    inputs = {name: mesh.get(name) for name in report_command.INPUT_OPTIONS}
+    inputs = {name: mesh.get(name) for name in INPUT_OPTIONS}
     path, rocket = load_input(str(path), **inputs, motor_specs=options.motors)
     given = {"mach": options.mach, "min_margin": options.min_margin, "max_margin": options.max_margin,
              **options.typed}
-    line = report_command.command_line(path, report, {**mesh, **given, "paper": options.paper,
-                                                      "motor_specs": options.motors})
-    result, context = report_command.judged(path, rocket, inputs, options.motors, given, line, others)
+    result, context = judged(path, rocket, inputs, options.motors, given, options.report_lines.get(str(report), ""),
+                             others)
     report_mod.write(result, report, paper=options.paper, context=context)
 
