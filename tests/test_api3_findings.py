@@ -94,7 +94,7 @@ def test_a_bare_fraction_is_read_alike_by_infill_and_turbulence(run_cli):
     mesh, extras = ROOT / "meshes" / "alpha.stl", ROOT / "meshes" / "extras" / "alpha.toml"
     build = ("analyze", mesh, "--units", "mm", "--material", "PLA", "--wall", "1.2 mm", "--with", extras, "--json")
     code, out, err = run_cli(*build, "--infill", "0.2")
-    assert code == 0 and "--infill 0.2 is read as the fraction 20 %" in err and "write 20% (or 20)" in err, err
+    assert code == 0 and "--infill 0.2 is read as the fraction 20 %; write 20% or 0.2% to say which" in err, err
     code20, out20, err20 = run_cli(*build, "--infill", "20")
     assert code20 == 0 and "fraction" not in err20
     fraction, percent = json.loads(out), json.loads(out20)

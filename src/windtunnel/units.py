@@ -192,12 +192,14 @@ def percent(raw) -> tuple[float, bool]:
     return float(raw), False
 
 
-def fraction_said(option: str, shown: str, fraction: float) -> tuple[float, str]:
+def fraction_said(option: str, shown: str, fraction: float, sign: str = "") -> tuple[float, str]:
     """(the percentage, the warning) of a percentage option's bare number below 1, read as a fraction as every such
-    option reads it (--turbulence 0.3 is 30 %, --infill 0.2 is 20 %: a slicer's and OpenRocket's way of writing it)."""
+    option reads it (--turbulence 0.3 is 30 %, --infill 0.2 is 20 %: a slicer's and OpenRocket's way of writing it;
+    dispersion's spread ±0.1 is ±10 %, ``sign`` "±"): the one wording of that reading, naming both it and the
+    0.3 % it may have meant."""
     percent = float(f"{100 * fraction:.12g}")   # (0.2 × 100 is 20.000000000000004)
-    return percent, (f"{option} {shown} is read as the fraction {percent:g} %, as a bare number below 1 is for every "
-                     f"percentage; write {percent:g}% (or {percent:g}) to say so")
+    return percent, (f"{option} {sign}{shown} is read as the fraction {sign}{percent:g} %; write {sign}{percent:g}% or "
+                     f"{sign}{shown}% to say which")
 
 
 def height_text(metres: float) -> str:

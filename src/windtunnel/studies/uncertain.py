@@ -89,8 +89,8 @@ def bare_fraction(text: str) -> str | None:
 
 def bare_fraction_warning(option: str, spread: str) -> str:
     """The warning on a bare spread read as a fraction (``bare_fraction``)."""
-    percent = f"{100 * float(spread):g}"
-    return f"{option} ±{spread} is read as the fraction ±{percent} %; write ±{percent}% or ±{spread}% to say which"
+    from ..units import fraction_said
+    return fraction_said(option, spread, float(spread), "±")[1]
 
 
 def fraction(text: str, option: str) -> Normal:

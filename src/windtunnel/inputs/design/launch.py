@@ -111,8 +111,7 @@ def turbulence_note(raw, value: float | None, where: str) -> str | None:
     bare = _bare(raw)
     if bare is None or not value or not 0 < value < 1 or bare != value:
         return None
-    shown, percent = (raw.strip() if isinstance(raw, str) else f"{raw:g}"), f"{100 * value:g}"
-    return f"{where} {shown} is read as the fraction {percent} %; write {percent}% or {shown}% to say which"
+    return units.fraction_said(where, raw.strip() if isinstance(raw, str) else f"{raw:g}", value)[1]
 
 
 def _own_launch(path, key: str) -> tuple[Path, object] | None:
