@@ -120,11 +120,53 @@ def _glob_left_out(pattern: str, found: list[Path]) -> list[str]:
     hidden .txt) and the folders it matched with none of its matches inside ('class/*' and ``7A/``), said as a
     folder's are: a submission of another type was dropped from the table with no word."""
     import os
-    matched = [Path(p) for p in glob.glob(pattern, recursive=True)]
+    matched, links = _globbed(pattern)
     inside = {parent for p in found for parent in p.parents}
     searched = "**" in pattern   # ('class/**/*' went into every folder: an empty one is no file missed)
-    return [_left_name(p) for p in sorted(matched) if p not in found and (
-        p.is_dir() and not searched and p not in inside or not p.is_dir() and os.path.lexists(p))]
+    return [_left_name(p) for p in sorted(set(matched) | set(links)) if p not in found and (
+        p in links or p.is_dir() and not searched and p not in inside or not p.is_dir() and os.path.lexists(p))]
+
+
+def _globbed(pattern: str) -> tuple[list[Path], list[Path]]:
+    """(what a glob matches, the links to folders its ``**`` did not go into). ``**`` goes into each folder once: a
+    link to one already searched (``loop -> .``, or a second link to one) is not followed. glob's own went round a
+    club's ``loop -> .`` forty times, each file named forty times and a row named ``club/loop/loop/…/two_stage.toml``,
+    and with two such links it ran on past a minute."""
+    if "**" not in pattern:
+        return [Path(p) for p in glob.glob(pattern)], []
+    import os
+    parts = Path(pattern).parts
+    fixed = next(i for i, part in enumerate(parts) if glob.has_magic(part))
+    root = Path(*parts[:fixed]) if fixed else Path()
+    matched, links, searched = [], [], {os.path.realpath(root)}
+    for folder, folders, files in os.walk(root, followlinks=True):
+        here = Path(folder)
+        for name in sorted(folders):
+            if (real := os.path.realpath(here / name)) in searched:   # (sorted: the first path to it is the one kept)
+                folders.remove(name)
+                if _matches(parts[fixed:], (here / name).relative_to(root).parts, below=True):
+                    links.append(here / name)
+            searched.add(real)
+        folders.sort()
+        matched += [here / name for name in folders + files
+                    if _matches(parts[fixed:], (here / name).relative_to(root).parts)]
+    return matched, links
+
+
+def _matches(pattern: tuple[str, ...], names: tuple[str, ...], below: bool = False) -> bool:
+    """Whether the path ``names`` matches the glob ``pattern``, one name a part, as glob matches it: ``**`` any
+    number of folders, neither it nor ``*`` a hidden name (``.git``) unless written with its dot; ``below``: a
+    folder the pattern would go into (something inside it could match)."""
+    import fnmatch
+    if not names:
+        return not pattern or below or pattern == ("**",)
+    if not pattern:
+        return False
+    if pattern[0] == "**":
+        return _matches(pattern[1:], names, below) or (not names[0].startswith(".") and _matches(pattern, names[1:],
+                                                                                                  below))
+    return ((not names[0].startswith(".") or pattern[0].startswith(".")) and fnmatch.fnmatchcase(names[0], pattern[0])
+            and _matches(pattern[1:], names[1:], below))
 
 
 def _named_inside(path: Path, arguments: list[str]) -> bool:
@@ -151,7 +193,7 @@ def _near_folder(path: Path) -> str:
 
 def _matching(pattern: str, known: set[str]) -> list[Path]:
     """The design, mesh and .ork files (``known`` suffixes) a glob matches, in order."""
-    return sorted(p for p in map(Path, glob.glob(pattern, recursive=True)) if p.is_file() and p.suffix.lower() in known)
+    return sorted(p for p in _globbed(pattern)[0] if p.is_file() and p.suffix.lower() in known)
 
 
 def _other_case(pattern: str, known: set[str]) -> str:
