@@ -1,5 +1,5 @@
 """batch as a club runs it over a folder it did not tidy: a link that leads back into the folder, a second link to
-a folder already searched."""
+a folder already searched, two students' files of one name."""
 import glob
 import os
 import time
@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+import windtunnel
 from windtunnel.studies import batch
 
 
@@ -54,3 +55,26 @@ def test_a_link_to_another_folder_is_still_searched_once(club, tmp_path, monkeyp
     got, left, _ = batch.expand(["club/**/ivy.toml"])
     assert got == [Path("club/again/ivy.toml")]   # (the first path to it, in order)
     assert left == ["club/shared/ (a link to a folder, not followed)"]
+
+
+def test_two_files_of_one_name_get_two_reports_and_batch_says_whose(run_cli, tmp_path):
+    """a/alpha.toml and b/alpha.toml (each student's folder) with --report-dir: two reports, neither replacing the
+    other, and the one named apart (b-alpha.pdf) said on the terminal, whose table has no report column: a teacher
+    was left to guess which PDF was whose."""
+    import shutil
+
+    import pypdf
+
+    from conftest import EXAMPLES
+    for folder, example in (("a", "alpha.toml"), ("b", "unstable.toml")):
+        (tmp_path / folder).mkdir()
+        shutil.copy(EXAMPLES / example, tmp_path / folder / "alpha.toml")
+    reports = tmp_path / "reports"
+    code, out, err = run_cli("batch", tmp_path / "a", tmp_path / "b", "--report-dir", reports, "--workers", "1")
+    assert code == 0, err
+    assert sorted(p.name for p in reports.iterdir()) == ["alpha.pdf", "b-alpha.pdf"]
+    assert f"batch: 1 report named apart from its file, another file's name being the same: " \
+           f"{tmp_path / 'b' / 'alpha.toml'} → {reports / 'b-alpha.pdf'}" in err, err
+    for report, example in (("alpha.pdf", "alpha.toml"), ("b-alpha.pdf", "unstable.toml")):
+        name = windtunnel.load(EXAMPLES / example).name   # each report of its own file's rocket
+        assert name in pypdf.PdfReader(reports / report).pages[0].extract_text()

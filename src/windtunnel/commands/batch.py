@@ -71,10 +71,16 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
         from ..present.report import is_report
         keep = {p.name for p in folder.iterdir() if p.name.lower().endswith(".pdf") and not is_report(p)}
         named = batch.report_names(paths, folder, keep)
+        apart = []   # reports named apart from their file, its name another file's too ('b-alpha.pdf', 'alpha-2.pdf')
         for path, report in zip(paths, named):   # a student's own PDF in the folder: kept, and said
             if (wanted := f"{path.stem}.pdf").casefold() in {k.casefold() for k in keep} and report.name != wanted:
                 click.echo(f"batch: {folder / wanted} is not a windtunnel report: left as it is; the report of "
                            f"{path} is {report}", err=True)
+            elif report.name != wanted:
+                apart.append(f"{path} → {report}")
+        if apart:   # which PDF is whose: the table on the terminal has no report column
+            whose = "reports named apart from their files" if len(apart) > 1 else "report named apart from its file"
+            click.echo(f"batch: {len(apart)} {whose}, another file's name being the same: {', '.join(apart)}", err=True)
         reports = [str(p) for p in named]
     options = batch.BatchOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
                                  wind_limit=wind_limit(wind_limit_text),
