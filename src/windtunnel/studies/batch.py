@@ -19,6 +19,7 @@ class BatchOptions(Conditions):
     mesh: dict = field(default_factory=dict)   # the mesh options given (--units, --axis, …), for meshes only
     typed: dict = field(default_factory=dict)  # --rail and --wind-limit as typed ("3 ft"), for the reports
     motors: tuple = ()   # --motor as typed ("C6-5", "2=C6-0"): every file flown on it, as analyze FILE --motor
+    report_lines: dict = field(default_factory=dict)   # each report's record of how it is made: its report command
 
 
 def suffixes() -> set[str]:
@@ -119,11 +120,53 @@ def _glob_left_out(pattern: str, found: list[Path]) -> list[str]:
     hidden .txt) and the folders it matched with none of its matches inside ('class/*' and ``7A/``), said as a
     folder's are: a submission of another type was dropped from the table with no word."""
     import os
-    matched = [Path(p) for p in glob.glob(pattern, recursive=True)]
+    matched, links = _globbed(pattern)
     inside = {parent for p in found for parent in p.parents}
     searched = "**" in pattern   # ('class/**/*' went into every folder: an empty one is no file missed)
-    return [_left_name(p) for p in sorted(matched) if p not in found and (
-        p.is_dir() and not searched and p not in inside or not p.is_dir() and os.path.lexists(p))]
+    return [_left_name(p) for p in sorted(set(matched) | set(links)) if p not in found and (
+        p in links or p.is_dir() and not searched and p not in inside or not p.is_dir() and os.path.lexists(p))]
+
+
+def _globbed(pattern: str) -> tuple[list[Path], list[Path]]:
+    """(what a glob matches, the links to folders its ``**`` did not go into). ``**`` goes into each folder once: a
+    link to one already searched (``loop -> .``, or a second link to one) is not followed. glob's own went round a
+    club's ``loop -> .`` forty times, each file named forty times and a row named ``club/loop/loop/…/two_stage.toml``,
+    and with two such links it ran on past a minute."""
+    if "**" not in pattern:
+        return [Path(p) for p in glob.glob(pattern)], []
+    import os
+    parts = Path(pattern).parts
+    fixed = next(i for i, part in enumerate(parts) if glob.has_magic(part))
+    root = Path(*parts[:fixed]) if fixed else Path()
+    matched, links, searched = [], [], {os.path.realpath(root)}
+    for folder, folders, files in os.walk(root, followlinks=True):
+        here = Path(folder)
+        for name in sorted(folders):
+            if (real := os.path.realpath(here / name)) in searched:   # (sorted: the first path to it is the one kept)
+                folders.remove(name)
+                if _matches(parts[fixed:], (here / name).relative_to(root).parts, below=True):
+                    links.append(here / name)
+            searched.add(real)
+        folders.sort()
+        matched += [here / name for name in folders + files
+                    if _matches(parts[fixed:], (here / name).relative_to(root).parts)]
+    return matched, links
+
+
+def _matches(pattern: tuple[str, ...], names: tuple[str, ...], below: bool = False) -> bool:
+    """Whether the path ``names`` matches the glob ``pattern``, one name a part, as glob matches it: ``**`` any
+    number of folders, neither it nor ``*`` a hidden name (``.git``) unless written with its dot; ``below``: a
+    folder the pattern would go into (something inside it could match)."""
+    import fnmatch
+    if not names:
+        return not pattern or below or pattern == ("**",)
+    if not pattern:
+        return False
+    if pattern[0] == "**":
+        return _matches(pattern[1:], names, below) or (not names[0].startswith(".") and _matches(pattern, names[1:],
+                                                                                                  below))
+    return ((not names[0].startswith(".") or pattern[0].startswith(".")) and fnmatch.fnmatchcase(names[0], pattern[0])
+            and _matches(pattern[1:], names[1:], below))
 
 
 def _named_inside(path: Path, arguments: list[str]) -> bool:
@@ -150,7 +193,7 @@ def _near_folder(path: Path) -> str:
 
 def _matching(pattern: str, known: set[str]) -> list[Path]:
     """The design, mesh and .ork files (``known`` suffixes) a glob matches, in order."""
-    return sorted(p for p in map(Path, glob.glob(pattern, recursive=True)) if p.is_file() and p.suffix.lower() in known)
+    return sorted(p for p in _globbed(pattern)[0] if p.is_file() and p.suffix.lower() in known)
 
 
 def _other_case(pattern: str, known: set[str]) -> str:
@@ -221,8 +264,8 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
             result = with_saved_wind(path, rocket, result, options)
             result = with_saved_rod(path, rocket, result, options)   # and from its saved rod, where shorter
             # its other motor configurations of another go / no-go, judged as analyze --all-configs judges them
-            from ..commands.configs import differing
-            from ..commands.report import INPUT_OPTIONS
+            from ..judging.configs import differing
+            from ..judging.load import INPUT_OPTIONS
             cell, others = differing(path, result, dict.fromkeys(INPUT_OPTIONS), mach=options.mach,
                                      min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs
@@ -259,16 +302,16 @@ def on_motor(path: Path, given: dict, options: BatchOptions):
     --motor M`` loads (motor_choice.motored: the one resolver and placing) and judges it (analyze.judged: its
     design's [launch], an .ork's saved wind, a staged file's stages); the cell names the motor flown and the file's
     own one it replaces."""
-    from ..commands import analyze as analyze_command
+    from ..judging.analysis import judged
+    from ..judging.load import INPUT_OPTIONS
     from ..motor_choice import motored
-    from ..commands.report import INPUT_OPTIONS
     from ..inputs import MESH_SUFFIXES, load, staged
     from ..plausibility.size import refuse_implausible
     rocket = motored(path, given, options.motors)
     refuse_implausible(rocket, str(path), "units" in given)
     inputs = {name: given.get(name) for name in INPUT_OPTIONS}
-    result, _ = analyze_command.judged(path, rocket, inputs, options.motors, mach=options.mach,
-                                       min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
+    result, _ = judged(path, rocket, inputs, options.motors, mach=options.mach,
+                       min_margin=options.min_margin, max_margin=options.max_margin, **options.typed)
     cell = " ".join(options.motors)
     if path.suffix.lower() in MESH_SUFFIXES:   # (a bare mesh carries none: batch pairs it with no --with file)
         return rocket, result, cell
@@ -290,17 +333,16 @@ def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions, ot
     options given, for a mesh), into ``report``: the same judgement and context (each flight configuration's
     page, an .ork's stored simulation beside ours and its notes), its record of how it was made that command;
     ``others``: its row's sentence of the .ork's other configurations (report.judged's), not judged twice."""
-    from ..commands import report as report_command
-    from ..commands.common import load_input
+    from ..judging.load import INPUT_OPTIONS, load_input
     from ..outputs import check_target
     from ..present import report as report_mod
+    from ..present.report_file import judged
     check_target(report, "--report-dir", (path,))
-    inputs = {name: mesh.get(name) for name in report_command.INPUT_OPTIONS}
+    inputs = {name: mesh.get(name) for name in INPUT_OPTIONS}
     path, rocket = load_input(str(path), **inputs, motor_specs=options.motors)
     given = {"mach": options.mach, "min_margin": options.min_margin, "max_margin": options.max_margin,
              **options.typed}
-    line = report_command.command_line(path, report, {**mesh, **given, "paper": options.paper,
-                                                      "motor_specs": options.motors})
-    result, context = report_command.judged(path, rocket, inputs, options.motors, given, line, others)
+    result, context = judged(path, rocket, inputs, options.motors, given, options.report_lines.get(str(report), ""),
+                             others)
     report_mod.write(result, report, paper=options.paper, context=context)
 
