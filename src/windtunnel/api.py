@@ -274,17 +274,20 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     return report_mod.write(analysis, path, paper, png=png)
 
 
-def _in_saved_wind(rocket, assessed, conditions, launch):
-    """``assessed`` (of a Rocket) with analyze's ``saved_wind`` check where the Rocket is an .ork's that ``load``
-    read, its file still there, and no launch is given, as its path's: the README's ``assess(load(path))`` of the
-    3D-printable example read a bare GO where the path and analyze lead with "NO-GO in the wind of OpenRocket's saved
-    simulation" (0.64 cal there), and so did its report."""
+def _in_saved_launch(rocket, assessed, conditions, launch):
+    """``assessed`` (of a Rocket) with analyze's ``saved_wind`` and ``saved_rod`` checks where the Rocket is an .ork's
+    that ``load`` read, its file still there, and no launch is given, as its path's: the README's
+    ``assess(load(path))`` of the 3D-printable example read a bare GO where the path and analyze lead with "NO-GO in
+    the wind of OpenRocket's saved simulation" (0.64 cal there), and so did its report; ``load(path, config=N)`` of a
+    file whose saved runs of N launched from a shorter rod read GO where ``analyze --config N`` is NO-GO from it."""
     source = Path(rocket.source) if rocket.source else None
     if launch is not None or source is None or source.suffix.lower() != ".ork" or not source.is_file():
         return assessed
-    from .studies.assess import with_saved_wind
+    from .studies.assess import with_saved_rod, with_saved_wind
     c = rocket.motor_configuration   # (the saved runs of the configuration it was loaded as: load(path, config=N))
-    return with_saved_wind(source, rocket, assessed, conditions, None if c is None else str(c.number))
+    config = None if c is None else str(c.number)
+    assessed = with_saved_wind(source, rocket, assessed, conditions, config)
+    return with_saved_rod(source, rocket, assessed, conditions, config)
 
 
 def _assessed(analysis, launch=None):
@@ -301,7 +304,7 @@ def _assessed(analysis, launch=None):
     t = analysis.thresholds
     conditions = replace(assessed_conditions(rocket, launch), mach=analysis.mach, min_margin=t.stable,
                          max_margin=t.overstable, cg=analysis.launch.cg if analysis.cg_given else None)
-    return _in_saved_wind(rocket, checked(analysis, conditions), conditions, launch)
+    return _in_saved_launch(rocket, checked(analysis, conditions), conditions, launch)
 
 
 @_named_options
@@ -336,7 +339,7 @@ def assess(design, launch=None, cg: float | None = None, mach: float = 0.3, min_
         from .api_args import balance
         conditions = replace(conditions, cg=balance(cg, rocket, "cg"))   # as --cg: a point inside the rocket
     if isinstance(design, Rocket):
-        assessed = _in_saved_wind(rocket, assess(rocket, conditions), conditions, launch)
+        assessed = _in_saved_launch(rocket, assess(rocket, conditions), conditions, launch)
     else:
         from .studies.assess import assess_file, with_saved_rod, with_saved_wind
         assessed = assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze

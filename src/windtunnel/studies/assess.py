@@ -157,22 +157,23 @@ def with_saved_wind(path, rocket, result, conditions: Conditions, config: str | 
     return warned(result, windy, *saved, whose(path, config))
 
 
-def with_saved_rod(path, rocket, result, conditions: Conditions):
+def with_saved_rod(path, rocket, result, conditions: Conditions, config: str | None = None):
     """``result`` (``with_saved_wind``'s) with analyze's ``saved_rod`` failure: an .ork whose saved simulations of
     the configuration launched from a rod shorter than the rail assessed, judged from that rod too (in the saved
-    wind too, where the day gives none), unless a rail was given (``rail_given``; saved_rod.py)."""
+    wind too, where the day gives none), unless a rail was given (``rail_given``; saved_rod.py). ``config``: as
+    ``with_saved_wind``'s."""
     from ..flight.rail import Launch
     from ..saved_rod import saved_rod, with_saved_rod as warned
     from ..saved_wind import as_read, options_text, saved_wind, whose
     flies = rocket.motor is not None and rocket.flies_whole
-    rod = saved_rod(path, None, flies, conditions.rail_given, conditions.rail_length)
+    rod = saved_rod(path, config, flies, conditions.rail_given, conditions.rail_length)
     if rod is None or result.ready == "no-go":
         return result
-    wind = saved_wind(path, None, flies and (conditions.day is None or conditions.day.wind.calm), None)
+    wind = saved_wind(path, config, flies and (conditions.day is None or conditions.day.wind.calm), None)
     day = conditions.day if wind is None else Launch.from_conditions(dict(zip(("wind", "turbulence"), as_read(*wind))))
     short = assess_file(path, rocket, replace(conditions, rail_length=rod, day=day))
     return warned(result, short, rod, conditions.rail_length, "" if wind is None else options_text(*wind),
-                  whose(path, None))
+                  whose(path, config))
 
 
 def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):
