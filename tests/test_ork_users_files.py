@@ -21,8 +21,15 @@ def _motor_as_mass(text: str) -> str:
 @pytest.mark.parametrize("name, like", [("Estes C6-5 motor", True), ("D12-0", True), ("H128W-14", True),
                                         ("Engine", True), ("Motor (dummy)", True), ("B6-P", True),
                                         ("Engine block weight", False), ("Motor mount ballast", False),
-                                        ("Nose weight", False), ("Altimeter", False), ("Payload A2", False)])
+                                        ("Nose weight", False), ("Altimeter", False), ("Payload A2", False),
+                                        # Estes' mini motors' T; a place numbered like a designation is a label
+                                        ("1/2A3-4T", True), ("A10-3T motor", True), ("Estes C6-5", True),
+                                        ("Bay 2 C6-5 motor", True), ("Spent C6-0 casing", True),
+                                        ("Bay A2-1", False), ("Avionics bay C1", False), ("Avionics bay C1-2", False),
+                                        ("Section B2-3", False), ("A1-2 tube", False), ("Bay A2-1 weight", False)])
 def test_a_mass_named_like_a_motor(name, like):
+    """"Bay A2-1" was warned of as a motor (its A2-1 read as a designation): a designation right after or before a
+    place in the airframe is that place's label; the real case, a designation or the word, is still said."""
     assert named_like_a_motor(name) is like
 
 

@@ -8,16 +8,24 @@ from __future__ import annotations
 
 import re
 
-# A motor's designation with its delay or plug (NAR/TRA: impulse class, average thrust, propellant letters, delay:
-# "C6-5", "H128W-14", "B6-P"), or the words themselves, not a part of the motor's mount ("motor block", "engine hook")
-DESIGNATION = re.compile(r"\b(?:1/[248])?[A-O]\d{1,4}[A-Z]{0,3}-(?:\d{1,2}|P)\b", re.IGNORECASE)
+# A motor's designation with its delay or plug (NAR/TRA: impulse class, average thrust, propellant letters, delay,
+# Estes' T of a mini motor: "C6-5", "H128W-14", "B6-P", "1/2A3-4T"), or the words themselves, not a part of the
+# motor's mount ("motor block", "engine hook")
+DESIGNATION = re.compile(r"(?<![\w/])(?:1/[248])?[A-O]\d{1,4}[A-Z]{0,3}-(?:\d{1,2}|P)T?\b", re.IGNORECASE)
 WORD = re.compile(r"\b(?:motor|engine|reload)s?\b(?!\s*(?:block|mount|tube|hook|retainer|clip|adapter|bay|"
                   r"casing|case|closure|stop|holder))", re.IGNORECASE)
+# A place in the airframe a designation-like label numbers ("Bay A2-1", "Section B2-3", "A1-2 tube"): a label
+PLACE = (r"(?:bay|section|compartment|station|tube|ring|cell|deck|sled|coupler|bulkhead|payload|avionics|part|zone|"
+         r"level|frame|panel|slot)")
+PLACE_BEFORE, PLACE_AFTER = re.compile(rf"\b{PLACE}\s*$", re.IGNORECASE), re.compile(rf"^\s*{PLACE}\b", re.IGNORECASE)
 
 
 def named_like_a_motor(name: str) -> bool:
-    """Whether a mass component's ``name`` names a motor (not a part of its mount)."""
-    return bool(DESIGNATION.search(name) or WORD.search(name))
+    """Whether a mass component's ``name`` names a motor (not a part of its mount, nor a place numbered like one)."""
+    if WORD.search(name):
+        return True
+    return any(not (PLACE_BEFORE.search(name[:m.start()]) or PLACE_AFTER.match(name[m.end():]))
+               for m in DESIGNATION.finditer(name))
 
 
 def sentences(masses: list[tuple[str, float]], motor) -> list[str]:
