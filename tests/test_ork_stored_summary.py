@@ -9,8 +9,9 @@ mass or air would break: measured (bb8272b1, still air as there; OpenRocket's ru
 apogee +0.08 … +1.08 %, max velocity +0.01 … +0.39 %, max acceleration −0.62 … +0.16 %, max Mach −0.40 … +0.32 %,
 time to apogee −0.64 … +1.18 %, optimum delay −2.50 … +0.28 %, landing vertical speed −0.13 … +0.74 %;
 coast C_D −0.17 … +0.82 % on 900 rows.
-(simplerocket-v1.2.ork is from OpenRocket 1.1.3, whose physics differ: +3.8 % apogee, +6 % max velocity; it is
-left to test_ork_parity.py's 5 %.) The rail-exit and ground-hit speeds are not compared as stored: OpenRocket's are at
+(simplerocket-v1.2.ork is from OpenRocket 1.1.3, whose outdated run differs from today's OpenRocket on the same
+rocket and motor curve: +3.8 % apogee, +6 % max velocity, test_ork_old_summaries.py; it is left to
+test_ork_parity.py's 5 %.) The rail-exit and ground-hit speeds are not compared as stored: OpenRocket's are at
 the full rod length and in wind (test_ork_compare_flight.py, the descent rate against memo eq. 26 in test_flight.py).
 """
 from __future__ import annotations
