@@ -41,9 +41,10 @@ def _launch_of(design: str, _mtime_ns: int, _size: int, config) -> dict:
     launch = stored_launch(design, config)
     others = launch["others"]
     if others is None:
-        return {"wind": launch["wind"], "rods": launch["rods"], "whose": THIS, "others": None}
+        return {"wind": launch["wind"], "rods": launch["rods"], "whose": THIS, "others": None,
+                "unread": launch["unread"]}
     return {"wind": others["wind"], "rods": [] if others["rod"] is None else [("", others["rod"])],
-            "whose": OTHERS, "others": others}
+            "whose": OTHERS, "others": others, "unread": []}
 
 
 def whose(design, config) -> str:
@@ -87,13 +88,16 @@ def others_note(design, config, rail: float | None) -> str | None:
 def with_split_warning(result, design, config, wind_given: bool, rail_given: bool, rail: float):
     """``result`` with a ``saved_wind`` (``saved_rod``) warning where ``config`` has no saved simulation of its own
     and the file's others disagree on the wind (the rod), none given: no one of theirs is this configuration's
-    day, so it is judged in calm air (from ``rail``), and said so beside the verdict. Placed after the envelope's
-    check."""
+    day, so it is judged in calm air (from ``rail``), and said so beside the verdict; where it has its own, but none
+    with a plausible wind (rod), likewise (``_with_unread_warnings``). Placed after the envelope's check."""
     from .analysis import changed
     from .checks import Check
-    others = launch_of(design, config)["others"] if _ork(design) else None
-    if others is None:
+    if not _ork(design):
         return result
+    launch = launch_of(design, config)
+    others = launch["others"]
+    if others is None:
+        return _with_unread_warnings(result, launch, wind_given, rail_given, rail)
     split = [(what, " and ".join(values)) for what, values, given in (
         ("wind", [f"{w[0]:.3g} m/s" for w in others["winds"]], wind_given),
         ("rod", [f"{r:.3g} m" for r in others["rods"]], rail_given)) if len(values) > 1 and not given]
@@ -109,6 +113,36 @@ def with_split_warning(result, design, config, wind_given: bool, rail_given: boo
     checks = list(result.checks)
     at = next((i + 1 for i, c in enumerate(checks) if c.name == "envelope"), len(checks))
     return changed(result, checks=tuple(checks[:at] + [check] + checks[at:]))
+
+
+def _with_unread_warnings(result, launch: dict, wind_given: bool, rail_given: bool, rail: float):
+    """``result`` with a ``saved_wind`` (``saved_rod``) warning where the configuration's saved simulations write
+    their wind (rod) but none as a plausible one, none given: the 3D-printable example with its <windaverage> "x"
+    or 500 read a bare GO of calm air, where its readable 2 m/s is NO-GO; said, with what is judged instead."""
+    from . import limits
+    from .analysis import changed
+    from .checks import Check
+    from .errors import printable
+    added = []
+    for what, given, judged, option, plausible in (
+            ("wind", wind_given or launch["wind"] is not None, "in calm air, not in its wind", "--wind", "wind_speed"),
+            ("rod", rail_given or bool(launch["rods"]), f"from the {rail:.3g} m rail, not from its rod", "--rail",
+             "rail_length")):
+        unread = [(name, text) for name, kind, text in launch["unread"] if kind == what]
+        if given or not unread:
+            continue
+        name, text = unread[0]
+        low, high = limits.RANGES[plausible].bounds
+        unit = limits.RANGES[plausible].unit
+        message = (f"OpenRocket's saved simulation '{printable(name, 60)}' of this configuration stores its {what} as "
+                   f"'{printable(text, 30)}', no {what} of {low:g}–{high:g} {unit}: judged {judged}; {option} gives "
+                   "the day's.")
+        added.append(Check(f"saved_{what}", "warn", "unread", f"{low:g}–{high:g} {unit}", None, None, "", message))
+    if not added:
+        return result
+    checks = list(result.checks)
+    at = next((i + 1 for i, c in enumerate(checks) if c.name == "envelope"), len(checks))
+    return changed(result, checks=tuple(checks[:at] + added + checks[at:]))
 
 
 def day_of(speed: float, turbulence: float, day: dict) -> tuple[str, dict]:

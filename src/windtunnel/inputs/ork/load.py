@@ -105,7 +105,9 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     (m/s, turbulence intensity) of the wind they all flew in (<windaverage>, <windturbulence>; OpenRocket's
     average wind is the same at every height; a multi-level one's at 10 m, stored_wind.py), the strongest where
     they differ, None where none is saved. ``others``: None where the configuration has saved simulations of its
-    own (or the file none at all); else what the file's other saved simulations flew in, ``_others``."""
+    own (or the file none at all); else what the file's other saved simulations flew in, ``_others``. ``unread``:
+    (simulation's name, "wind" or "rod", the text) of each whose wind speed or rod is written but is no plausible
+    one (``_unread``)."""
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
@@ -131,7 +133,25 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
             # (simulation's name, the tags of its rod and site written but not as numbers: a stored NaN)
             "not_numbers": [(n, bad) for n, bad in (((sim.findtext("name") or "").strip(), not_numbers(
                 sim.find("conditions"), ("launchrodlength", "launchaltitude"))) for sim in chosen) if bad],
+            "unread": [found for sim in chosen for found in _unread(sim)],
             "others": None if chosen or sims is None or not len(sims) else _others(list(sims))}
+
+
+def _unread(sim) -> list[tuple[str, str, str]]:
+    """(name, "wind" or "rod", the text) of the wind speed (<windaverage>, else <wind model="average"><speed>) and
+    the rod (<launchrodlength>) ``sim`` writes but not as a plausible one ("x", "NaN", 500 m/s, a 0 m rod),
+    which ``_flown_wind`` and ``_saved`` pass over: so that the calm air or rail judged in their place is said."""
+    c = sim.find("conditions")
+    if c is None:
+        return []
+    name = (sim.findtext("name") or "").strip()
+    average = next((w for w in c.findall("wind") if (w.get("model") or "").lower() in ("average", "pinknoise")), None)
+    wind = (c.findtext("windaverage") or "").strip() or ("" if average is None else
+                                                         (average.findtext("speed") or "").strip())
+    rod = (c.findtext("launchrodlength") or "").strip()
+    return [(name, what, text) for what, text, read in (("wind", wind, _flown_wind(sim)),
+                                                        ("rod", rod, _saved([sim], "launchrodlength", "rail_length")))
+            if text and not read]
 
 
 def _others(sims) -> dict:

@@ -69,6 +69,20 @@ def at_height(conditions, site: float) -> tuple[float, float, float] | None:
     return speed, (sigma / speed if speed > 0 else 0.0), math.atan2(x, y) % (2 * math.pi)
 
 
+def average(conditions) -> tuple[float | None, float | None, float | None]:
+    """(speed m/s, turbulence σ/U, direction rad) of the average model: <windaverage>, <windturbulence> and
+    <winddirection>, each where not stored as a number from the <wind model="average"> OpenRocket 24.12 writes
+    beside them (<speed>, <standarddeviation> m/s, so σ/U = it / speed, <direction>): a file that keeps that
+    alone read calm, the 3D-printable example a GO where its saved 2 m/s is NO-GO."""
+    legacy = [finite_text(conditions, tag) for tag in ("windaverage", "windturbulence", "winddirection")]
+    wind = next((w for w in conditions.findall("wind") if (w.get("model") or "").lower() in AVERAGE_MODELS), None)
+    if wind is None:
+        return tuple(legacy)
+    speed, sigma, direction = (finite_text(wind, tag) for tag in ("speed", "standarddeviation", "direction"))
+    turbulence = sigma / speed if sigma is not None and speed else None
+    return tuple(old if old is not None else new for old, new in zip(legacy, (speed, turbulence, direction)))
+
+
 def flown(conditions, site: float = 0.0) -> tuple[float | None, float | None, float | None]:
     """(speed m/s, turbulence σ/U, direction rad) of the wind the simulation flew, each None where not stored as a
     number: the multi-level model's at WIND_HEIGHT where it flew that one, else the average model's."""
@@ -78,4 +92,4 @@ def flown(conditions, site: float = 0.0) -> tuple[float | None, float | None, fl
         got = at_height(conditions, site)
         if got is not None:
             return got
-    return tuple(finite_text(conditions, tag) for tag in ("windaverage", "windturbulence", "winddirection"))
+    return average(conditions)
