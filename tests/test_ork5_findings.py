@@ -47,7 +47,8 @@ def test_a_saved_rod_that_is_no_rod_is_said(tmp_path, run_cli):
     """The simple rocket's every run from a '0' m rod: judged from the 1 m rail, as before, now with a ``saved_rod``
     warning (it was silent), in the API's assessment too; --rail given, not said."""
     zero = _ork(tmp_path, DATA / "a-simple-model-rocket.ork", "zero.ork",
-                lambda t: re.sub(r"<launchrodlength>[^<]*</launchrodlength>", "<launchrodlength>0</launchrodlength>", t))
+                lambda t: re.sub(r"<launchrodlength>[^<]*</launchrodlength>", "<launchrodlength>0</launchrodlength>",
+                                 t))
     data, checks = _ready(run_cli, zero)
     assert data["ready"] == "go" and checks["saved_rod"]["status"] == "warn"
     assert "stores its rod as '0', no rod of 0.3–10 m: judged from the 1 m rail, not from its rod; --rail gives " \
