@@ -2,7 +2,7 @@
 unexplained rows): neither is a modelling error here.
 
 simplerocket-v1.2.ork, OpenRocket 1.1.3, its run marked "outdated" by OpenRocket itself (the design changed after it):
-apogee 47.27 m, max velocity 27.47 m/s, max acceleration 134.8 m/s², ours +3.8 %, +6.0 %, +6.6 %. Not the motor: its
+apogee 47.27 m, max velocity 27.47 m/s, max acceleration 134.8 m/s², ours +3.8 %, +6.0 %, +6.5 %. Not the motor: its
 <digest> is the bundled A8's own curve. Today's OpenRocket (24.12) flying the same rocket on that curve
 (a-simple-model-rocket.ork, rounded fin edges where this file's are square) stored 29.25 m/s and 143.6 m/s²; ours
 29.12 and 143.6. The 1.1.3 summary fits a rocket some 3.5 g heavier at a C_D near 0.5 (ours 0.82 at Mach 0.08,
