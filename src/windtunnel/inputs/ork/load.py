@@ -141,11 +141,12 @@ def _unread(sim) -> list[tuple[str, str, str]]:
     """(name, "wind" or "rod", the text) of the wind speed (<windaverage>, else <wind model="average"><speed>) and
     the rod (<launchrodlength>) ``sim`` writes but not as a plausible one ("x", "NaN", 500 m/s, a 0 m rod),
     which ``_flown_wind`` and ``_saved`` pass over: so that the calm air or rail judged in their place is said."""
+    from .stored_wind import AVERAGE_MODELS
     c = sim.find("conditions")
     if c is None:
         return []
     name = (sim.findtext("name") or "").strip()
-    average = next((w for w in c.findall("wind") if (w.get("model") or "").lower() in ("average", "pinknoise")), None)
+    average = next((w for w in c.findall("wind") if (w.get("model") or "").lower() in AVERAGE_MODELS), None)
     wind = (c.findtext("windaverage") or "").strip() or ("" if average is None else
                                                          (average.findtext("speed") or "").strip())
     rod = (c.findtext("launchrodlength") or "").strip()
