@@ -343,6 +343,9 @@ def bomb(members):
         {"3D/3dmodel.model": re.sub(rb"<item [^>]*/>", b"", m["3D/3dmodel.model"])})), ("build", "has no items")),
     ("furlong.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), declared(b"furlong")),
      ("unit", "'furlong' is not a 3MF unit", "micron, millimeter, centimeter, inch, foot, meter", "--units")),
+    # (not a zip at all was a BadZipFile traceback, "internal error", exit 3)
+    ("text.3mf", lambda: b"hello\n", ("is not a 3MF package", "zip archive", "export it again as 3MF")),
+    ("noise.3mf", lambda: bytes(range(256)) * 4, ("is not a 3MF package",)),
     ("bomb.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), bomb),
      ("Metadata/thumbnail.png", "decompresses to more than 8 MB")),
 ])

@@ -160,3 +160,12 @@ def test_all_configs_refuses_a_motor_that_would_mislabel_every_row(run_cli):
     """Each row is named by its configuration's motors ("[A8-3]"); with --motor D12-5 all five flew the D12."""
     code, out, err = run_cli("analyze", SIMPLE, "--all-configs", "--motor", "D12-5")
     assert code == 2 and "--motor" in err and "Traceback" not in err
+
+
+def test_stages_whose_motors_are_replaced_are_said_in_words():
+    """A two-stage .ork with --motor 1=… --motor 2=… said "stage 1, 2's motor replaced by --motor"."""
+    from windtunnel.model import MotorConfiguration
+    said = [MotorConfiguration(1, 2, "[H148R-0]", "default", replaced=r).short() for r in ((), (2,), (1, 2), (1, 2, 3))]
+    assert said == ["configuration 1 of 2, [H148R-0]", "configuration 1 of 2, [H148R-0], stage 2's motor replaced by "
+                    "--motor", "configuration 1 of 2, [H148R-0], stages 1 and 2's motors replaced by --motor",
+                    "configuration 1 of 2, [H148R-0], stages 1, 2 and 3's motors replaced by --motor"]

@@ -780,9 +780,15 @@ class MotorConfiguration:
 
     def short(self) -> str:
         """Which it is, in a few words: "configuration 4 of 5, [C6-5]" (", stage 1's motor replaced by --motor")."""
-        stages = ", ".join(map(str, self.replaced))
-        swapped = f", stage {stages}'s motor replaced by --motor" if self.replaced else ""
-        return f"configuration {self.number} of {self.count}, {self.name}{swapped}"
+        return f"configuration {self.number} of {self.count}, {self.name}{self._swapped()}"
+
+    def _swapped(self) -> str:
+        """", stages 1 and 2's motors replaced by --motor" (was "stage 1, 2's motor"), or nothing."""
+        if not self.replaced:
+            return ""
+        *first, last = self.replaced
+        stages = f"stages {', '.join(map(str, first))} and {last}'s motors" if first else f"stage {last}'s motor"
+        return f", {stages} replaced by --motor"
 
     def words(self, others: str = "--config N, --all-configs") -> str:
         """The one sentence every view names it by (analyze's and fly's headers, the report's page 1); ``others``:

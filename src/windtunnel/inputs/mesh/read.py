@@ -46,6 +46,9 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
         suffix = path.suffix.lower()
         if data.startswith(b"PK"):       # 3MF is a zip: inflate it under the cap before anyone else does
             data = _unzipped_checked(data, file)
+        elif suffix == ".3mf":           # (3MF core specification §2: an OPC package, a zip archive)
+            raise InputError(file, "", "is not a 3MF package (a 3MF file is a zip archive, and this one is not): "
+                             "export it again as 3MF")
         notes: list[str] = []
         simple = None
         if suffix == ".3mf":
