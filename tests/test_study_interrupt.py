@@ -53,7 +53,7 @@ def test_ctrl_c_stops_a_study_on_a_local_cluster_in_one_line(tmp_path):
     finally:
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGKILL)
-    assert process.returncode != 0
+    assert process.returncode == 130   # (128 + SIGINT, the shell's: it was 1, a failure's)
     assert err.strip().splitlines()[-1] == "windtunnel: aborted"
     assert "Traceback" not in err and "ERROR" not in err, err[-2000:]
     time.sleep(2.0)

@@ -13,7 +13,7 @@ import warnings
 
 import click
 
-from .errors import INTERNAL_ERROR, InputError, printable
+from .errors import INTERNAL_ERROR, INTERRUPTED, InputError, printable
 from .sentences import capitalised
 
 # name → one-line help (shown by --help without importing the command's module)
@@ -237,9 +237,9 @@ def _run(argv) -> None:
             _discard_unwritten()
         click.echo(f"windtunnel: error: {exc.line()}", err=True)
         sys.exit(2)
-    except click.exceptions.Abort:
+    except click.exceptions.Abort:   # Ctrl-C
         click.echo("windtunnel: aborted", err=True)
-        sys.exit(1)
+        sys.exit(INTERRUPTED)
     except NO_ARGS as exc:   # "windtunnel" alone: its help, as --help shows it
         click.echo(exc.ctx.get_help())
         sys.exit(0)

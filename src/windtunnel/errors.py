@@ -8,6 +8,8 @@ MAX_MESSAGE = 600   # of the message: ours, with its remedy at the end, may quot
 # The command line's exit code for a bug in windtunnel (0: done, go with --check; 1: not go with --check; 2: a
 # mistake in the input)
 INTERNAL_ERROR = 3
+# ... and for Ctrl-C: the shell's 128 + SIGINT, never 1, which a script reads as "not go"
+INTERRUPTED = 130
 # C0 controls (newline, escape, BEL, NUL, …), DEL and C1 controls: never written raw to a terminal.
 _CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
