@@ -42,6 +42,26 @@ def on(owner, key, make):
         return make()
 
 
+class cached:   # noqa: N801 — used as a decorator, as functools.cached_property is
+    """``functools.cached_property`` without its lock: worked out when first read and kept in the instance's
+    ``__dict__`` (read after as a plain attribute). Python 3.11's takes a lock at every first read, 1–2 µs each, and
+    a sweep's every variant has a dozen such reads of values made for it alone (an α model's term kinds, an
+    envelope's limits). Two threads reading it first at once may both work it out: keep only pure functions of
+    the instance (3.12's own is so, its lock removed)."""
+
+    def __init__(self, fn):
+        self.fn, self.name, self.__doc__ = fn, fn.__name__, fn.__doc__
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, instance, owner=None):
+        if instance is None:
+            return self
+        value = instance.__dict__[self.name] = self.fn(instance)
+        return value
+
+
 class Ahead:
     """Results of a pure function of frozen values worked out ahead for a batch (a sweep chunk's, together), found by
     value by the function's own per-value code before it works one out. Only the latest batch's are held: a new

@@ -28,11 +28,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from functools import cached_property
 
 import numpy as np
 
 from .. import geometry, kept
+from ..kept import cached
 from ..model import Rocket, span_angles
 from .barrowman import Barrowman, barrowman, of_part
 
@@ -96,26 +96,26 @@ class Angles:
         """The α array itself: a model that is not an ``AlphaModel`` (a stand-in) takes the angles as an array."""
         return np.array(self.a, dtype=dtype, copy=True) if copy or dtype is not None else self.a
 
-    @cached_property
+    @cached
     def ahead(self) -> np.ndarray:
         """α ≤ 90°: the flow meets the nose (beyond, reversed flow: see the module note)."""
         return self.a <= math.pi / 2
 
-    @cached_property
+    @cached
     def all_ahead(self) -> bool:
         """Every α ≤ 90° (the envelope's grids): no reversed flow to mirror."""
         return bool(self.ahead.all())
 
-    @cached_property
+    @cached
     def any_zero(self) -> bool:
         """Some α is 0, where the CP is its limit (``AlphaModel.cn_and_cp``)."""
         return bool((self.a == 0).any())
 
-    @cached_property
+    @cached
     def potential(self) -> tuple[np.ndarray, np.ndarray]:
         return np.sin(2 * self.a), np.cos(self.a / 2)
 
-    @cached_property
+    @cached
     def travel(self) -> np.ndarray:
         return joessel_travel(self.a, self.s)
 
@@ -208,7 +208,7 @@ class AlphaModel:
     def cn_alpha(self) -> float:
         return float(sum(t.cn_alpha for t in self.terms))
 
-    @property
+    @cached   # (its terms do not change: a sweep chunk's envelope asks it of every model, envelope_chunk.py)
     def cp0(self) -> float:
         """The α → 0 limit of the CP: Barrowman's Σ CNα_i x_i / Σ CNα_i."""
         total = self.cn_alpha
@@ -223,13 +223,21 @@ class AlphaModel:
         a = np.asarray(alpha, dtype=float)
         return sum((t.cn(a) * t.cp(a) for t in self.terms), np.zeros_like(a))
 
-    @cached_property
+    @cached
     def _body_lead(self) -> int:
         """How many of the terms lead with the body's own (potential and crossflow, before any fin's): their sums
         on a shared grid are kept by value (``_body_sums``)."""
         return next((i for i, t in enumerate(self.terms) if t.term not in BODY_TERMS), len(self.terms))
 
-    @cached_property
+    @cached
+    def _numbers(self) -> tuple:
+        """Its terms' numbers as ``cp_rows`` takes them (``_numbers``'), one term's after another."""
+        found: list = []
+        for t in self.terms:
+            found += _numbers(t)
+        return tuple(found)
+
+    @cached
     def _kinds(self) -> tuple | None:
         """Its terms' kinds in order, as ``cp_rows`` groups models (None: a term of another type than ``Term``)."""
         if not all(type(t) is Term for t in self.terms):
@@ -447,7 +455,9 @@ def _fin_k(cn_alpha: float, cn90: float) -> float:
         f = k / t - ratio
         df = 1 / t - k * (1 - t * t) / (t * t)
         step = f / df
-        k = max(k - step, 1e-12)
+        k -= step
+        if k < 1e-12:   # (max(k − step, 1e-12)'s, without its call: a NaN kept as there)
+            k = 1e-12
         if abs(step) < 1e-14 * k:
             break
     return k
@@ -546,7 +556,8 @@ def cp_rows(models, angles: Angles) -> list[np.ndarray]:
     """``model.cn_and_cp(angles)[1]`` of each of ``models`` (``AlphaModel``s), worked out together: those whose
     terms are of the same kinds in the same order as rows of one array, each row by the same operations, in the
     same order, as ``cn_and_cp`` on its model alone (elementwise: so to the last bit; its body terms' sums kept by
-    value are the same sums from 0, ``_body_sums``). A model of another type is worked out alone."""
+    value are the same sums from 0, ``_body_sums``). A model of another type is worked out alone. Each model's
+    terms' numbers are taken once (``AlphaModel._numbers``): a sweep chunk's envelope asks them on several grids."""
     out: list = [None] * len(models)
     groups: dict = {}
     for n, m in enumerate(models):
@@ -558,11 +569,13 @@ def cp_rows(models, angles: Angles) -> list[np.ndarray]:
     shape = angles.a.shape
     for kinds, members in groups.items():
         group = [models[n] for n in members]
+        table = np.array([m._numbers for m in group], dtype=float)   # (models, every term's numbers in turn)
         cn, mom = np.zeros((len(group), *shape)), np.zeros((len(group), *shape))
-        for j in range(len(kinds)):
-            terms = [m.terms[j] for m in group]
-            term_cn = _rows_cn(terms, angles)
-            cn, mom = cn + term_cn, mom + term_cn * _rows_cp(terms, angles)
+        at = 0
+        for kind in kinds:
+            term_cn, at = _rows_cn(kind, table, at, angles)
+            term_cp, at = _rows_cp(kind, table, at, angles)
+            cn, mom = cn + term_cn, mom + term_cn * term_cp
         lifting = cn > 0
         cp = np.where(lifting, mom / np.where(lifting, cn, 1.0), np.nan)
         if angles.any_zero:
@@ -572,38 +585,50 @@ def cp_rows(models, angles: Angles) -> list[np.ndarray]:
     return out
 
 
-def _column(values) -> np.ndarray:
-    return np.array(values, dtype=float)[:, None]
+def _numbers(t: Term) -> tuple:
+    """What ``_rows_cn`` and then ``_rows_cp`` take of a term (``cp_rows``), by its kind, in their order."""
+    if t.term == "potential":
+        cn = (0.5 * t.cn_alpha,)
+    elif t.term == "crossflow":
+        cn = (t.cn90,)
+    elif t.k > 0:
+        cn = (1.0 - t.cn90 / t.plate, t.plate, t.k, math.tanh(t.k))
+    else:
+        cn = (t.cn_alpha, t.cn90)
+    if t.term not in ("fin", "tube"):
+        return (*cn, t.x0 if t.term == "potential" else t.x90)
+    return (*cn, t.x0, t.x90, t.x90 - t.x0)
 
 
-def _rows_cn(terms: list[Term], angles: Angles) -> np.ndarray:
-    """``Term._cn`` of terms of one kind (one each row), the same operations on columns of their numbers."""
-    a, s, t0 = angles.a, angles.s, terms[0]
-    if t0.term == "potential":
+def _rows_cn(kind: tuple, table: np.ndarray, at: int, angles: Angles) -> tuple[np.ndarray, int]:
+    """(``Term._cn`` of terms of one ``kind`` (one each row), the same operations on columns of their numbers in
+    ``table`` from column ``at`` (``_numbers``'), the column after them)."""
+    a, s = angles.a, angles.s
+    term, lifts = kind
+    if term == "potential":
         sin_2a, cos_half = angles.potential
-        cn = _column([0.5 * t.cn_alpha for t in terms]) * sin_2a * cos_half
-        return cn if angles.all_ahead else np.where(angles.ahead, cn, 0.0)
-    if t0.term == "crossflow":
-        return _column([t.cn90 for t in terms]) * s * s
-    if t0.k > 0:
-        shade = 1.0 - _column([1.0 - t.cn90 / t.plate for t in terms]) * s * s
-        return _column([t.plate for t in terms]) * np.tanh(_column([t.k for t in terms]) * s) \
-            / _column([math.tanh(t.k) for t in terms]) * shade
-    return _column([t.cn_alpha for t in terms]) * s * np.abs(np.cos(a)) + _column([t.cn90 for t in terms]) * s * s
+        cn = table[:, at:at + 1] * sin_2a * cos_half
+        return (cn if angles.all_ahead else np.where(angles.ahead, cn, 0.0)), at + 1
+    if term == "crossflow":
+        return table[:, at:at + 1] * s * s, at + 1
+    if lifts:
+        unshaded, plate, k, tanh_k = (table[:, j:j + 1] for j in range(at, at + 4))
+        shade = 1.0 - unshaded * s * s
+        return plate * np.tanh(k * s) / tanh_k * shade, at + 4
+    return table[:, at:at + 1] * s * np.abs(np.cos(a)) + table[:, at + 1:at + 2] * s * s, at + 2
 
 
-def _rows_cp(terms: list[Term], angles: Angles) -> np.ndarray:
-    """``Term._cp`` of terms of one kind (one each row): a column where it does not move with α (body terms)."""
-    t0 = terms[0]
-    if t0.term not in ("fin", "tube"):
-        return _column([t.x0 if t.term == "potential" else t.x90 for t in terms])
+def _rows_cp(kind: tuple, table: np.ndarray, at: int, angles: Angles) -> tuple[np.ndarray, int]:
+    """(``Term._cp`` of terms of one ``kind`` (one each row), of their numbers in ``table`` from column ``at``: a
+    column where it does not move with α (body terms), the column after them)."""
+    if kind[0] not in ("fin", "tube"):
+        return table[:, at:at + 1], at + 1
     travel = angles.travel
-    x0, x90 = _column([t.x0 for t in terms]), _column([t.x90 for t in terms])
-    span = _column([t.x90 - t.x0 for t in terms])
+    x0, x90, span = (table[:, j:j + 1] for j in range(at, at + 3))
     x = x0 + span * travel
     if angles.all_ahead:
-        return x
-    return np.where(angles.ahead, x, x90 + span * (1.0 - travel))
+        return x, at + 3
+    return np.where(angles.ahead, x, x90 + span * (1.0 - travel)), at + 3
 
 
 def cp_vs_alpha(model: AlphaModel, alpha) -> AlphaCurve:
