@@ -39,11 +39,12 @@ def built(name: str, variants: list[dict]) -> list:
 
 def assert_as_alone(rockets: list, twins: list, options=OPTIONS) -> list[int]:
     """``fill`` over ``rockets``, each then assessed as a sweep assesses it (its envelope's states, each check),
-    against its fresh twin assessed alone; returns how many CP grids (or CPs at 90° alone) the chunk kept on each
-    rocket's α model at the analysis's Mach (those on its model at the rail exit's Mach are checked alike)."""
+    against its fresh twin assessed alone; returns how many CP grids the chunk kept on each
+    rocket's α models (at the analysis's Mach, and at the rail exit's) that it had not before."""
     vehicles = [assess.vehicle_for(r, options) for r in rockets]
+    before = [grids(r) for r in rockets]
     envelope_chunk.fill([(r, v, options) for r, v in zip(rockets, vehicles)])
-    kept = []
+    kept = [len(grids(r) - b) for r, b in zip(rockets, before)]
     for rocket, vehicle, twin in zip(rockets, vehicles, twins):
         machs = [key[1] for key in rocket.kept if type(key) is tuple and key[0] == "alpha model"]
         for mach in machs:
@@ -52,11 +53,6 @@ def assert_as_alone(rockets: list, twins: list, options=OPTIONS) -> list[int]:
             for i in [key[1] for key in model.kept if key[0] == "envelope"]:
                 np.testing.assert_allclose(model.kept[("envelope", i)], own.cp(envelope._angles((i,))),
                                            rtol=1e-12, atol=0)
-        model = rocket.kept.get(("alpha model", options.mach))
-        if model is not None and envelope.AT_90 in model.kept:   # analyze's CP at 90° alone: the coarse grid's own
-            assert model.kept[envelope.AT_90] == float(alpha_model(twin, options.mach).cp(envelope.COARSE)[-1])
-        kept.append(len([key for key in (model.kept if model is not None else ())
-                         if key[0] == "envelope" or key == envelope.AT_90]))
         try:
             x = assess.assess(rocket, options, vehicle)
         except ValueError as exc:
@@ -72,18 +68,24 @@ def assert_as_alone(rockets: list, twins: list, options=OPTIONS) -> list[int]:
     return kept
 
 
+def grids(rocket) -> set:
+    """(Mach, grid) of each CP grid kept on ``rocket``'s α models."""
+    return {(key[1], grid[1]) for key, model in rocket.kept.items() if type(key) is tuple and key[0] == "alpha model"
+            for grid in model.kept if grid[0] == "envelope"}
+
+
 def test_a_sweep_of_fin_spans_as_each_alone():
     spans = datas("alpha", ("fins[0].span", [f"{v} mm" for v in np.linspace(10, 70, 12)]))
     rockets = built("alpha", spans)
     kept = assert_as_alone(rockets, built("alpha", spans))
-    # at the analysis's Mach its CP at 90° alone (analyze shows it), no state: the launch state there is replaced by
-    # the assessment's at the rail exit's Mach (a crosswind meets it there), and no row weighs the burnout state's
+    # at the analysis's Mach no state: the launch state there is replaced by the assessment's at the rail exit's Mach
+    # (a crosswind meets it there), and no row weighs the burnout state's (nor reads analyze's CP at 90°)
     fine = []
     for rocket in rockets:   # the assessment's envelope worked out ahead: its model's states kept, those at rail exit
         rail = rocket.kept[("alpha model", rocket_rail_mach(rocket))]
         assert sorted(key[1] for key in rail.kept if key[0] == "state") == ["launch", "rail exit"]
         analysis = rocket.kept[("alpha model", OPTIONS.mach)]
-        assert [key for key in analysis.kept if key[0] == "state"] == [] and envelope.AT_90 in analysis.kept
+        assert [key for key in analysis.kept if key[0] == "state"] == []
         assert ("barrowman fins", OPTIONS.mach) in rocket.kept   # analyze's Barrowman, its fins worked out together
         fine.append(len([key for key in rail.kept if key[0] == "envelope"]))
     assert all(kept) and any(k >= 3 for k in fine)   # the coarse grid, and the fine grids of the crossings

@@ -312,7 +312,7 @@ def cant_said(rocket) -> list[str]:
 
 def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
             thresholds: stability.Thresholds = stability.Thresholds(), alpha: float | None = None,
-            margins_only: bool = False) -> Analysis:
+            margins_only: bool = False, high_alpha: bool = True) -> Analysis:
     """CG, Barrowman CP, centre of lateral area, margins at launch and burnout, and the verdict.
 
     ``cg`` (m from the nose tip) replaces the computed launch CG with a measured balance point; the
@@ -321,6 +321,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     ``margins_only``: no CP against α (no ``cp_high_alpha``, no envelope, ``alpha`` not read): an analysis only its
     margins and verdict are read of (a staged design's upper configuration in a study's row,
     ``studies.assess.with_upper_stages``); the rest is as ever (neither of them raises, nor sets the verdict).
+    ``high_alpha``: the CP at 90° too (``cp_high_alpha``: the report and the JSON show it; a sweep's row, which
+    reads none, makes none).
 
         >>> import windtunnel
         >>> result = windtunnel.analyze(windtunnel.load("examples/alpha.toml"), mach=0.3)
@@ -400,7 +402,7 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     if rocket.incomplete:   # a confident margin verdict for what the model cannot assess would be wrong
         word, reason = "incomplete", "Cannot assess the stability: " + "; ".join(rocket.incomplete) + "."
     memo_ok = all(stability.memo_rule(p.cg, lateral.centroid, d) for p in states)
-    extras, model = _alpha_extras(rocket, mach, aero, lateral, alpha) if not margins_only else ({}, None)
+    extras, model = _alpha_extras(rocket, mach, aero, lateral, alpha, high_alpha) if not margins_only else ({}, None)
     env = None
     if not rocket.incomplete and not margins_only:   # the margin against α, at launch and burnout (checks.assess
         # adds rail exit)
@@ -505,13 +507,14 @@ def _tube_fin_warnings(rocket: Rocket) -> list[str]:
     return out
 
 
-def _alpha_extras(rocket: Rocket, mach: float, aero: Barrowman, lateral: LateralArea, alpha: float | None):
-    """(extras, the α model): the high-α CP (at 90°, m from the tip) and, when asked, CP and CN at ``alpha``
-    degrees (aero/alpha.py)."""
+def _alpha_extras(rocket: Rocket, mach: float, aero: Barrowman, lateral: LateralArea, alpha: float | None,
+                  high_alpha: bool = True):
+    """(extras, the α model): the high-α CP (at 90°, m from the tip; ``high_alpha``) and, when asked, CP and CN at
+    ``alpha`` degrees (aero/alpha.py)."""
     if alpha is not None and not 0 <= alpha <= 90:
         raise ValueError(f"angle of attack {alpha}° is outside 0–90°")
     model = kept_model(rocket, mach, aero, lateral)
-    out = {"cp_high_alpha": cp_at_90(model)}   # at 90°: the envelope's grid ends there, kept for it
+    out = {"cp_high_alpha": cp_at_90(model)} if high_alpha else {}   # at 90°: the envelope's grid ends there
     if alpha is not None:
         cn, cp = model.cn_and_cp(np.array([math.radians(alpha)]))
         out["cp_at_alpha"] = {"alpha_deg": float(alpha), "cp": float(cp[0]), "cn": float(cn[0])}

@@ -23,10 +23,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+from functools import lru_cache
 
 import numpy as np
 
+from .kept import cached
 from .limits import SAFETY_CODE_WIND
 
 WIND_LIMIT = SAFETY_CODE_WIND        # m/s: 20 mph, 8.94 m/s (NFPA 1122; NAR safety code)
@@ -81,7 +82,7 @@ class Envelope:
                              wind_height=wind_height, rail_tilt=rail_tilt, rail_lean=rail_lean)
 
     # (worked out when first asked: checks.assess replaces analyze's with one at the rail exit's Mach, never asked)
-    @cached_property
+    @cached
     def states(self) -> tuple[StateEnvelope, ...]:
         if self.static_model is None:
             return _states(self.model, dict(self.cgs), self.required)
@@ -91,7 +92,7 @@ class Envelope:
             found.update(zip(cgs, _states(model, cgs, self.required)) if cgs else ())
         return tuple(found[name] for name, _ in self.cgs)
 
-    @cached_property
+    @cached
     def _met(self) -> tuple[StateEnvelope, ...]:
         """The states the crosswind weighs: with a rail exit those it meets there (``AT_RAIL_EXIT``, on ``model``),
         worked out alone when the others are not yet (a sweep's row asks no other: the burnout state, on analyze's
@@ -110,7 +111,7 @@ class Envelope:
         return min(found)[::2] if found else (None, None)   # ties: the earlier state
 
     # (worked out once: the checks, the row and the JSON each ask them; a frozen envelope's states do not change)
-    @cached_property
+    @cached
     def _limit(self) -> tuple[float | None, str | None]:
         return self._smallest("alpha_limit")
 
@@ -119,7 +120,7 @@ class Envelope:
         """The smallest angle, over the states, at which the margin falls below the required one (rad)."""
         return self._limit[0]
 
-    @cached_property
+    @cached
     def alpha_unstable(self) -> float | None:
         return self._smallest("alpha_unstable")[0]
 
@@ -264,15 +265,8 @@ def coarse_cp(model) -> np.ndarray:
     return _cp_on(model, 0)
 
 
-AT_90 = ("cp at 90°",)   # a model's CP at COARSE's last point alone, kept (envelope_chunk.py) where no state asks
-
-
 def cp_at_90(model) -> float:
-    """The model's CP at 90°, COARSE's last point: of its coarse CP, or that point alone where it was kept alone (a
-    sweep chunk's analyze's model, whose states none of its rows asks)."""
-    kept = getattr(model, "kept", {})
-    if ("envelope", 0) not in kept and AT_90 in kept:
-        return kept[AT_90]
+    """The model's CP at 90°, COARSE's last point: of its coarse CP."""
     return float(coarse_cp(model)[-1])
 
 

@@ -5,7 +5,7 @@ on each model where ``envelope._states`` finds them (``envelope.state_key``, ``_
 Each variant's envelope (``checks.assess``'s: at launch and rail exit on the α model at the rail exit's Mach, at
 burnout on analyze's at its Mach; without a rail exit analyze's, at launch and burnout at its Mach) is then the
 states kept (of analyze's that checks.assess replaces only the burnout state stands, which no row weighs: it is
-left to be worked out if asked, and of that model only the CP at 90°, which analyze shows, is kept). They are
+left to be worked out if asked; nor does a row read that model's CP at 90°, which analyze shows). They are
 worked out here by ``envelope._states``'s operations, elementwise on rows (so to the last bit): the margin on the
 coarse grid, the coarse index where it first falls below the required margin and 0, the fine grid there, and the
 crossing interpolated between its two fine points. The α models, the launch and burnout mass properties and the
@@ -20,7 +20,7 @@ import numpy as np
 
 from . import envelope as env_mod
 from . import mass
-from .aero.alpha import Angles, at_mach, cp_rows, keep_shadows_ahead, kept_model
+from .aero.alpha import at_mach, cp_rows, keep_shadows_ahead, kept_model
 from .aero.barrowman import barrowman, keep_cps
 from .aero.lateral import lateral_area
 from .flight.rail import launch_in, rail_exit
@@ -38,12 +38,9 @@ def fill(variants) -> None:
         for model, cgs in _states_of(rocket, vehicle, c, motors):
             states += [(len(models), name, cg, required) for name, cg in cgs]
             models.append(model)
-    stated = {id(models[k]) for k, _, _, _ in states}
-    alone = list({id(m): m for m in models if id(m) not in stated and env_mod.AT_90 not in m.kept}.values())
-    for model, cp in zip(alone, cp_rows(alone, _AT_90)):   # analyze's CP at 90°, of a model no state is on
-        model.kept[env_mod.AT_90] = float(cp[0])
     if not states:
         return
+    stated = {id(models[k]) for k, _, _, _ in states}
     todo = [m for m in models if ("envelope", 0) not in m.kept and id(m) in stated]
     _keep(todo, 0, cp_rows(todo, env_mod._angles((0,))))
     which = np.array([k for k, _, _, _ in states])
@@ -81,16 +78,12 @@ def _states_of(rocket, vehicle, c, motors: dict) -> list:
         if vehicle is not None and rocket.flies_whole:   # checks.assess's rail exit, after the launch
             rail = rail_exit(rocket, launch_in(c.rail_length, vehicle), vehicle=vehicle)
             if rail is not None:   # analyze's envelope replaced: none of its states is asked (a crosswind meets
-                # the launch and the rail exit at rail exit, on the model at its Mach; a row weighs no other); its CP
-                # at 90° is shown
+                # the launch and the rail exit at rail exit, on the model at its Mach; a row weighs no other)
                 met = [(name, cg) for name, cg in cgs if name in env_mod.AT_RAIL_EXIT]
                 return [(model, []), (at_mach(model, rocket, rail.mach), [*met, ("rail exit", rail.cg)])]
     except Exception:   # noqa: BLE001
         return []
     return [(model, cgs)]
-
-
-_AT_90 = Angles(env_mod.COARSE[-1:], shared=True)   # COARSE's last point alone
 
 
 def _burnout_motor(rocket, motors: dict):

@@ -50,12 +50,14 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
     ``stack``: a design that flies staged, its staged flight's pieces (``inputs.staged.stack``): as analyze, its
     recovery checks are its staged flight's (its last upper stage's charge, not the stack's booster's).
     ``flown``: that staged flight flown beforehand (``staged_steps``: a sweep chunk's together), or what stopped it.
-    ``summary``: the report's summary lines of its flights too (a sweep's row reads none: it makes none)."""
+    ``summary``: the report's summary lines of its flights too, and analyze's CP at 90° (a sweep's row reads none: it
+    makes none)."""
     c = conditions
     if c.cg is not None:   # as analyze --cg: the flights and checks see the rocket the analysis judges
         from ..inputs.mesh.construction import measured
         rocket = measured(rocket, c.cg, str(rocket.source or ""))
-    result = analyze(rocket, mach=c.mach, cg=c.cg, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
+    result = analyze(rocket, mach=c.mach, cg=c.cg, thresholds=Thresholds(0.0, c.min_margin, c.max_margin),
+                     high_alpha=summary)
     return checked(result, c, vehicle, stack, flown, rocket, summary)
 
 
