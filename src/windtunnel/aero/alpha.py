@@ -497,10 +497,7 @@ def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = 
     terms: list[Term] = []
     for seg in rocket.body:
         bc = of_part(aero, seg)
-        if bc.cn_alpha != 0:
-            terms.append(Term(seg.name, seg.kind, "potential", bc.cn_alpha, 0.0, bc.cp, bc.cp))
-        area, xc = _segment_planform(seg)
-        terms.append(Term(seg.name, seg.kind, "crossflow", 0.0, eta * c.cdc * area / a_ref, xc, xc))
+        terms += _segment_terms(seg, bc.cn_alpha, bc.cp, eta * c.cdc, a_ref)
     for fins, (shadow, x_shadow) in zip(rocket.fins, fin_shadows(rocket, roll, whole)):
         fc = of_part(aero, fins)
         plate = c.fin_cn90 * _projected_planform(fins, [roll])[0] / a_ref
@@ -509,6 +506,15 @@ def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = 
     terms += _tube_and_pod_terms(rocket, aero, roll, eta, c)
     return AlphaModel(terms=tuple(terms), reference_area=a_ref, reference_diameter=d, length=rocket.length,
                       mach=mach, coefficients=c, eta=eta, roll=roll, barrowman=aero)
+
+
+@kept.by_value(256)   # a sweep of the fins has the same body segments, at the same Mach, in every variant
+def _segment_terms(seg, cn_alpha: float, cp: float, crossflow: float, a_ref: float) -> tuple[Term, ...]:
+    """A body segment's potential term (none where Barrowman's ``cn_alpha`` there is 0; at its ``cp``) and its
+    crossflow term (``crossflow``: η·C_dc, on its planform over ``a_ref``), as ``alpha_model`` takes them."""
+    area, xc = _segment_planform(seg)
+    potential = (Term(seg.name, seg.kind, "potential", cn_alpha, 0.0, cp, cp),) if cn_alpha != 0 else ()
+    return (*potential, Term(seg.name, seg.kind, "crossflow", 0.0, crossflow * area / a_ref, xc, xc))
 
 
 def kept_model(rocket: Rocket, mach: float, aero: Barrowman, lateral) -> AlphaModel:
