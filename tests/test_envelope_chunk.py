@@ -152,3 +152,15 @@ def test_rows_of_models_of_different_kinds_are_each_model_s_own():
 def alpha_angles(alpha):
     from windtunnel.aero.alpha import Angles
     return Angles(alpha)
+
+
+def test_a_rows_assessment_makes_no_cp_at_90_and_is_the_full_one_otherwise():
+    """A sweep's row (assess's summary=False) makes no CP at 90° (analyze's cp_high_alpha, which no row reads): its
+    checks, go / no-go and envelope are those of the assessment analyze makes, which has it (its coarse CP's last
+    point)."""
+    rocket, twin = built("alpha", datas("alpha", ("fins[0].span", ["41 mm"])) * 2)
+    row, full = assess.assess(rocket, OPTIONS, summary=False), assess.assess(twin, OPTIONS)
+    assert "cp_high_alpha" not in row.extras
+    assert full.extras["cp_high_alpha"] == float(alpha_model(twin, OPTIONS.mach).cp(envelope.COARSE)[-1])
+    assert [c.to_dict() for c in row.checks] == [c.to_dict() for c in full.checks] and row.ready == full.ready
+    assert row.envelope.to_dict() == full.envelope.to_dict()

@@ -56,3 +56,21 @@ def test_a_kept_hash_is_the_values_own_and_goes_with_no_copy_or_pickle():
     for other in (copy.copy(p), copy.deepcopy(p), pickle.loads(pickle.dumps(p))):
         assert other == p and "_hash" not in other.__dict__ and hash(other) == hash(p)
     assert {p: 1}[_Part("nose", 0.1)] == 1
+
+
+def test_kept_cached_works_out_once_per_instance_and_reads_as_an_attribute_after():
+    calls = []
+
+    class Held:
+        def __init__(self, n):
+            self.n = n
+
+        @kept.cached
+        def double(self):
+            """Twice n."""
+            calls.append(self.n)
+            return 2 * self.n
+
+    a, b = Held(1), Held(5)
+    assert (a.double, a.double, b.double) == (2, 2, 10) and calls == [1, 5]
+    assert a.__dict__["double"] == 2 and Held.double.__doc__ == "Twice n."
