@@ -87,3 +87,15 @@ def test_a_change_of_verdict_alone_is_shown_too():
         row["verdict"] = "overstable"   # still go: too much margin warns
     spans = shown_spans(study_table(rows, NAMES, ["span_mm"], "sweep.csv"))
     assert 69 in spans and 70 in spans and len(spans) == 12
+
+
+def test_margins_are_shown_as_analyze_shows_them_on_their_side_of_0_and_the_required():
+    """The README's sweep printed margins to four figures ("0.0001834", "-0.004968") beside analyze's two decimals:
+    now two decimals, and the more a margin needs to stay on its side of 0 or of --min-margin (sided.nearest)."""
+    margins = [0.0001834, -0.004968, 0.8312, 1.49996, 1.5, 2.0]
+    rows = [{"variant": i, "span_mm": 20.0 + i, "ready": "no-go", "verdict": "marginal", "min_margin_cal": m}
+            for i, m in enumerate(margins)]
+    text = study_table(rows, NAMES, ["span_mm"], required=1.5)
+    shown = [line.split()[3] for line in text.splitlines()[1:]]
+    assert shown == ["0.0002", "-0.005", "0.83", "1.49996", "1.50", "2.00"]
+    assert [float(s) > 0 for s in shown[:2]] == [m > 0 for m in margins[:2]]

@@ -104,7 +104,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
         click.echo(to_json(document))
     else:
         shown = [n for n in columns(rows, first) if n != "warning_text"]   # (sentences: the CSV's and JSON's)
-        click.echo(study_table(rows, shown, list(first), output, files=True))
+        click.echo(study_table(rows, shown, list(first), output, files=True, required=min_margin))
     if output or report_dir:
         wrote = " and ".join(p for p in (output, report_dir and f"the reports in {report_dir}") if p)
         click.echo(wrote_line(wrote, rows, "files"), err=True)

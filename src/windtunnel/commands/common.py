@@ -338,20 +338,26 @@ SHOWN_ROWS = 40
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str], written: str | None = None,
-                files: bool = False) -> str:
+                files: bool = False, required: float = 1.0) -> str:
     """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the checks that fail
     (why a stable variant is no-go) and warn, the smallest, launch, burnout and in-wind margins (and apogee), and
     any error.
     ``written``: the file the whole table went to (``-o``): of a table longer than SHOWN_ROWS the terminal shows
     its first and last rows and those where go / no-go or the verdict changes, or (``files``: a batch's) every file
-    not go (``_shown``), and names a few of the rows each reason of incompleteness holds for."""
+    not go (``_shown``), and names a few of the rows each reason of incompleteness holds for. A margin is shown
+    as analyze shows it, to two decimals and as many more as keep it on its side of 0 and of ``required`` (the
+    table read "0.0001834" and "-0.004968" beside analyze's "-0.00 cal")."""
+    from ..sided import nearest
     shown = inputs + [n for n in TABLE_SHOWN if n in names] + ["error"]
+    sides = ((0.0, None), (required, "at_least"))
 
-    def fmt(value):
+    def fmt(value, name):
         if value is None:
             return ""
         if isinstance(value, float) and math.isnan(value):
             return "—"                # not assessed: an incomplete model's margins
+        if isinstance(value, float) and name.endswith("_cal") and name not in inputs:
+            return nearest(value, sides, 2)
         return f"{value:.4g}" if isinstance(value, float) else str(value)
     short = written is not None and len(rows) > SHOWN_ROWS
     at = _shown(rows, files) if short else range(len(rows))
@@ -364,7 +370,7 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str], written: 
             gaps.append(f"… {i - previous - 1} row{'s' if i - previous > 2 else ''} more in {written} …")
             cells.append(None)
         if i < len(rows):
-            cells.append([fmt(rows[i].get(n)) for n in shown])
+            cells.append([fmt(rows[i].get(n), n) for n in shown])
         previous = i
     width = terminal_width()   # (a terminal narrower than the rows: their long cells wrapped; -o keeps them whole)
     laid, dropped = laid_out(shown, cells, width, NARROW_DROPS)

@@ -120,7 +120,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     if as_json:
         click.echo(to_json(document))
     else:
-        click.echo(study_table(rows, names, [v.column for v in varies], output))
+        click.echo(study_table(rows, names, [v.column for v in varies], output, required=min_margin))
     if output or plot_path:
         click.echo(wrote_line(" and ".join(p for p in (output, plot_path) if p), rows, "variants"), err=True)
     exit_on_bugs(rows)
