@@ -75,7 +75,11 @@ def test_designations_as_makers_print_them(typed, base, delay):
     ("H128W-M", "'M' is AeroTech's medium delay, whose seconds differ from motor to motor: give them, e.g. H128W-10 "
                 "(the bundled H128W offers 6, 10, 14 s)"),
     ("1/2A3", "no motor '1/2A3' in the bundled library; did you mean 1/2A3T?"),
-    ("C12", "no motor 'C12' in the bundled library: give its thrust-curve file instead (.eng or .rse"),
+    # a class and thrust no bundled motor has: the class's nearest in average thrust named (C7-5 named none)
+    ("C12", "no motor 'C12' in the bundled library; of its class the nearest in average thrust: C11 (24 mm), C10 "
+            "(18 mm), C6 (13, 18 mm); or give its thrust-curve file instead (.eng or .rse"),
+    ("C7-5", "no motor 'C7-5' in the bundled library; of its class the nearest in average thrust: C6 (13, 18 mm)"),
+    ("Z9-5", "no motor 'Z9-5' in the bundled library: give its thrust-curve file instead (.eng or .rse"),
     ("D8", "'D8': its bundled file is left out (give a corrected .eng or .rse instead): Quest_D8.eng"),
     ("C6-9", "C6-9: no bundled C6 offers a 9 s delay"),
     # a hyphen after the class letter, a space for the delay's hyphen: was "no motor …", nothing to try

@@ -913,8 +913,36 @@ def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors
     if near:   # with the maker as typed: "A3T" alone flies Estes' A3T, not the Quest one "Quest A3" is short of
         return (f"no motor {designation!r} in the bundled library; did you mean "
                 f"{' or '.join(shown + n for n, _ in near[:3])}?{after}")
-    return (f"no motor {designation!r} in the bundled library: give its thrust-curve file instead (.eng or .rse, "
-            f"from thrustcurve.org){after}")
+    near = _same_class(text, maker)
+    return (f"no motor {designation!r} in the bundled library" + (f"{near}; or give" if near else ": give")
+            + f" its thrust-curve file instead (.eng or .rse, from thrustcurve.org){after}")
+
+
+_CLASS_THRUST = re.compile(r"(?P<cls>\d+/\d+A|[A-O])(?P<thrust>\d+)", re.IGNORECASE)
+
+
+def _same_class(text: str, maker: str | None) -> str:
+    """"; of its class the nearest in average thrust: Estes C6 (18 mm), …" for a designation of a class and an
+    average thrust no bundled motor has ("C7-5": NAR's letter is the total impulse, the number the average thrust in
+    N); "" for one that reads as no such designation."""
+    try:
+        typed = _CLASS_THRUST.fullmatch(split_designation(text)[0].strip())
+    except KeyError:
+        return ""
+    if typed is None:
+        return ""
+    cls, thrust = typed["cls"].upper(), int(typed["thrust"])
+    near: dict[str, tuple[int, set[float]]] = {}   # designation: (how far its thrust is, its diameters in mm)
+    for m in library():
+        found = _CLASS_THRUST.fullmatch(split_designation(m.designation)[0].strip())
+        if found and found["cls"].upper() == cls and (maker is None or m.manufacturer.lower() == maker.lower()):
+            near.setdefault(found.group().upper(), (abs(int(found["thrust"]) - thrust), set()))[1].add(
+                round(m.diameter * 1000, 1))
+    nearest = sorted(near.items(), key=lambda kv: (kv[1][0], int(_CLASS_THRUST.fullmatch(kv[0])["thrust"])))[:3]
+    shown = f"{maker} " if maker else ""
+    return "; of its class the nearest in average thrust: " + ", ".join(
+        f"{shown}{base} ({', '.join(f'{d:g}' for d in sorted(sizes))} mm)" for base, (_, sizes) in nearest) \
+        if nearest else ""
 
 
 def _other_letters(text: str, maker: str | None) -> str:
