@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from windtunnel.inputs.motors import bundled_folder
 
 ALPHA = Path(__file__).resolve().parents[1] / "examples" / "alpha.toml"
@@ -63,7 +65,11 @@ def test_a_sweeps_smallest_margin_counts_the_margin_in_its_wind_as_analyze_says_
                                          calm["rail_exit_margin_cal"])
     code, out, _ = run_cli("sweep", design, "--vary", "launch.wind=0:8:2", "--workers", "1")
     header, _, row = out.splitlines()[:3]
-    assert "wind_margin_cal" in header and f"{in_wind['value']:.4g}" in row.split()
+    # (the table's margin as analyze's own check row shows it: "0.81", where it printed four figures)
+    code, text, _ = run_cli("analyze", design, "--wind", "8")
+    said = next(line.split()[2] for line in text.splitlines() if line.strip().startswith("margin_in_wind "))
+    assert "wind_margin_cal" in header and said in row.split() and float(said) == pytest.approx(in_wind["value"],
+                                                                                                 abs=0.005)
 
 
 def test_the_sweep_plot_marks_a_go_under_the_margin_and_a_tumble():
